@@ -1,0 +1,22 @@
+# One library organised by physics; every folder's sources are listed here so a
+# reader sees the whole library in one place.
+add_library(softpair_lib STATIC
+  lattice/fluid.cpp
+  boundary/box.cpp
+  perf/bandwidth.cpp
+  perf/bench.cpp
+  run/version.cpp
+)
+target_include_directories(softpair_lib PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+target_compile_options(softpair_lib PUBLIC ${SOFTPAIR_FLAGS})
+target_compile_definitions(softpair_lib PRIVATE SOFTPAIR_GIT_COMMIT="${SOFTPAIR_GIT_COMMIT}")
+target_link_libraries(softpair_lib PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl)
+
+# The CLI: argument parsing only, everything else is in the library.
+add_executable(softpair cli/main.cpp cli/args.cpp)
+target_link_libraries(softpair PRIVATE softpair_lib softpair_validation)
+set_target_properties(softpair PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/membrane/CMakeLists.txt)
+  add_subdirectory(membrane)
+endif()

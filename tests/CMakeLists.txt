@@ -1,0 +1,20 @@
+# Unit tests mirror lib/: tests/<part>/<unit>_test.cpp tests lib/<part>/<unit>.
+include(GoogleTest)
+function(softpair_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE softpair_lib GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+softpair_test(lattice_collision_test lattice/collision_test.cpp)
+softpair_test(lattice_fluid_test lattice/fluid_test.cpp)
+softpair_test(boundary_box_test boundary/box_test.cpp)
+softpair_test(perf_bandwidth_test perf/bandwidth_test.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/membrane/CMakeLists.txt)
+  add_subdirectory(membrane)
+endif()
+
+# The quick validation ladder runs with the unit tests (make test); each rung
+# exits non-zero when a case misses its tolerance.
+add_test(NAME validate_fluid_quick COMMAND softpair validate fluid --quick --json)
+set_tests_properties(validate_fluid_quick PROPERTIES TIMEOUT 900)
