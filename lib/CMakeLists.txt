@@ -3,9 +3,12 @@
 add_library(softpair_lib STATIC
   lattice/fluid.cpp
   boundary/box.cpp
+  analysis/duct_flow.cpp
+  analysis/fit.cpp
   perf/bandwidth.cpp
   perf/bench.cpp
   run/version.cpp
+  scene/duct_flow.cpp
 )
 target_include_directories(softpair_lib PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_compile_options(softpair_lib PUBLIC ${SOFTPAIR_FLAGS})

@@ -1,0 +1,43 @@
+# SoftPair: the two commands a fresh machine needs are `make demo` and `make test`.
+BUILD ?= build
+JOBS ?= 2
+# Debian packages the project uses (README: Dependencies).
+DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools
+
+.PHONY: all deps build test validate demo bench clean
+
+all: build
+
+# Installs only what is missing (root on the project's machines; sudo otherwise).
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Unit tests and the quick validation ladder.
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j 1
+
+# The full validation ladder (longer than CI).
+validate: build
+	$(BUILD)/softpair validate fluid --json > $(BUILD)/validate_fluid.json
+
+demo: build
+	$(BUILD)/softpair demo --out out/demo
+	gnuplot -e "datafile='out/demo/duct_profile.csv'; outfile='out/demo/duct_profile.png'" validation/fluid/duct_profile.gp
+	@echo "demo: out/demo/duct_profile.csv and out/demo/duct_profile.png"
+
+bench: build
+	$(BUILD)/softpair bench --size 128 --precision fp64 --threads 2 --json
+	$(BUILD)/softpair bench --size 128 --precision fp32 --threads 2 --json
+
+clean:
+	rm -rf $(BUILD)

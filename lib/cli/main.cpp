@@ -1,0 +1,146 @@
+// softpair: the command-line tool. It parses arguments and calls the library;
+// errors become one line on stderr and a non-zero exit.
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "cli/args.hpp"
+#include "lattice/fluid.hpp"
+#include "perf/bench.hpp"
+#include "run/version.hpp"
+#include "rung.hpp"
+#include "scene/duct_flow.hpp"
+
+namespace {
+
+using namespace softpair;
+
+const char* kUsage = R"(usage: softpair COMMAND [options]
+
+commands:
+  bench      time the fused fluid step against the measured bandwidth roofline
+             --nx N --ny N --nz N (or --size N)   periodic box, default 128^3
+             --precision fp64|fp32  --collision bgk|trt  --threads T
+             --force uniform|field  --tau T  --repetitions R  --steps S  --json
+  validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
+             rungs: fluid
+  demo       steady flow in a rectangular duct: profile (CSV) for a plot
+             --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
+  version    print the git commit and build
+)";
+
+lattice::FluidParams fluidOptions(cli::Args& a) {
+  lattice::FluidParams p;
+  p.tau = a.number("tau", 1.0);
+  p.precision = lattice::parsePrecision(a.text("precision", "fp64"));
+  p.collision = lattice::parseCollision(a.text("collision", "bgk"));
+  p.trt_magic = a.number("magic", 3.0 / 16.0);
+  p.validate();
+  return p;
+}
+
+int bench(cli::Args& a) {
+  perf::BenchConfig cfg;
+  const long size = a.integer("size", 128);
+  cfg.box = boundary::periodicBox(a.integer("nx", size), a.integer("ny", size), a.integer("nz", size));
+  cfg.box.validate();
+  cfg.fluid = fluidOptions(a);
+  const std::string force = a.text("force", "uniform");
+  if (force == "uniform") cfg.fluid.body_force = {1e-6, 0, 0};
+  else if (force == "field") { cfg.fluid.body_force = {1e-6, 0, 0}; cfg.fluid.force_field = true; }
+  else if (force != "none") throw std::invalid_argument("--force '" + force + "' is not one of none, uniform, field");
+  cfg.threads = int(a.integer("threads", 2));
+  if (cfg.threads < 1) throw std::invalid_argument("--threads must be >= 1");
+  cfg.repetitions = int(a.integer("repetitions", 5));
+  if (cfg.repetitions < 1) throw std::invalid_argument("--repetitions must be >= 1");
+  cfg.steps = a.integer("steps", 0);
+  if (cfg.steps < 0) throw std::invalid_argument("--steps must be >= 0");
+  const bool json = a.flag("json");
+  a.finish();
+  const auto r = perf::runBench(cfg);
+  if (json) std::cout << r.toJson(cfg) << "\n";
+  else
+    std::printf("%ldx%ldx%ld %s %s, %d threads: %.1f MLUPS (median of %zu), triad %.1f GB/s, %g B/update -> "
+                "roofline %.1f MLUPS, fraction %.3f\n",
+                cfg.box.nodes[0], cfg.box.nodes[1], cfg.box.nodes[2], lattice::name(cfg.fluid.precision),
+                lattice::name(cfg.fluid.collision), r.threads, r.mlups_median, r.mlups.size(), r.bandwidth_gbs,
+                r.bytes_per_update, r.roofline_mlups, r.roofline_fraction);
+  return 0;
+}
+
+int validate(cli::Args& a) {
+  const bool quick = a.flag("quick"), json = a.flag("json");
+  const auto rungs = a.positionals();
+  a.finish();
+  if (rungs.size() != 1) throw std::invalid_argument("validate needs exactly one rung name (e.g. 'fluid')");
+  const auto rep = validation::runRung(rungs[0], quick);
+  if (json) std::cout << rep.toJson() << "\n";
+  std::cerr << rep.toText();
+  return rep.allPass() ? 0 : 1;
+}
+
+int demo(cli::Args& a) {
+  scene::DuctFlowConfig cfg;
+  const std::filesystem::path out = a.text("out", "out/demo");
+  cfg.nodes_short = a.integer("nodes", 20);
+  cfg.reynolds = a.number("re", 10.0);
+  cfg.fluid = fluidOptions(a);
+  a.finish();
+  const auto r = scene::runDuctFlow(cfg);
+  std::filesystem::create_directories(out);
+  const auto tmp = out / "duct_profile.csv.tmp";
+  {
+    std::ofstream f(tmp);
+    f << "# softpair demo: steady body-force-driven flow in a rectangular duct, w/h = " << cfg.aspect << "\n"
+      << "# Re_c = U_max h/nu = " << cfg.reynolds << ", 2h = " << cfg.nodes_short << " nodes, tau = " << cfg.fluid.tau
+      << ", " << lattice::name(cfg.fluid.collision) << " " << lattice::name(cfg.fluid.precision) << "\n"
+      << "# steps " << r.steps << ", wall " << r.wall_seconds << " s, threads " << run::maxThreads()
+      << ", commit " << run::gitCommit() << "\n"
+      << "# relative L2 error vs series solution: " << r.l2_error << "\n"
+      << "# axis,position_over_h,u_sim_over_umax,u_exact_over_umax\n";
+    f.precision(10);
+    for (std::size_t i = 0; i < r.z.size(); ++i)
+      f << "z," << r.z[i] << "," << r.uz_sim[i] / r.u_max_analytic << "," << r.uz_exact[i] / r.u_max_analytic << "\n";
+    for (std::size_t i = 0; i < r.y.size(); ++i)
+      f << "y," << r.y[i] << "," << r.uy_sim[i] / r.u_max_analytic << "," << r.uy_exact[i] / r.u_max_analytic << "\n";
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, out / "duct_profile.csv");
+  std::printf("duct flow: %ld steps, U_max %.5f (target %.5f, Ma %.3f), L2 error %.2e, %.1f s -> %s\n", r.steps,
+              r.u_max, r.u_max_analytic, r.mach, r.l2_error, r.wall_seconds, (out / "duct_profile.csv").c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string cmd = argv[1];
+  try {
+    cli::Args args(argc, argv, 2);
+    if (cmd == "bench") return bench(args);
+    if (cmd == "validate") return validate(args);
+    if (cmd == "demo") return demo(args);
+    if (cmd == "version") {
+      args.finish();
+      std::cout << "softpair " << run::gitCommit() << " (" << run::buildDescription() << ")\n";
+      return 0;
+    }
+    if (cmd == "help" || cmd == "--help" || cmd == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    throw std::invalid_argument("unknown command '" + cmd + "' (try softpair help)");
+  } catch (const std::exception& e) {
+    std::cerr << "softpair: error: " << e.what() << "\n";
+    return 2;
+  }
+}

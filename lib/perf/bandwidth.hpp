@@ -1,0 +1,24 @@
+#pragma once
+// The machine's streaming memory bandwidth, measured the way the fluid kernel
+// uses memory: a STREAM-style triad a = b + s c with non-temporal stores (so no
+// write-allocate traffic: 24 bytes moved per element), on a working set as
+// large as the lattice populations, with the benchmark's thread count.
+#include <cstddef>
+#include <vector>
+
+namespace softpair::perf {
+
+struct BandwidthResult {
+  double median_gbs;  // 1e9 bytes per second
+  double best_gbs;
+  std::size_t working_set_bytes;
+};
+
+BandwidthResult triadBandwidth(std::size_t working_set_bytes, int repetitions);
+
+// Pure helper for the triad, exposed for tests: a[i] = b[i] + s * c[i].
+void triad(double* a, const double* b, const double* c, double s, std::size_t n);
+
+double median(std::vector<double> v);
+
+}  // namespace softpair::perf

@@ -1,0 +1,216 @@
+// Unit tests of the AA-pattern fluid (lib/lattice/fluid.hpp), against a plain
+// two-array pull implementation written here from the textbook rules.
+#include "lattice/fluid.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace softpair;
+using namespace softpair::lattice;
+
+namespace {
+
+// Reference: f_i(x, t+1) = f*_i(x - c_i, t); a link that crosses a wall
+// returns f*_opp(i)(x) - 2 w rho0 (c_opp . u_w)/cs2 (Ladd 1994).
+struct Reference {
+  boundary::Box box;
+  FluidParams p;
+  std::vector<double> f;  // shifted, [node][i]
+  long n3[3];
+  long idx(long x, long y, long z) const { return (z * n3[1] + y) * n3[0] + x; }
+
+  Reference(const boundary::Box& b, const FluidParams& par, const Fluid::InitialState& init) : box(b), p(par) {
+    for (int a = 0; a < 3; ++a) n3[a] = b.nodes[a];
+    f.resize(b.fluidNodes() * Q);
+    for (long z = 0; z < n3[2]; ++z)
+      for (long y = 0; y < n3[1]; ++y)
+        for (long x = 0; x < n3[0]; ++x) {
+          double rho = 1;
+          Vec3 u{0, 0, 0};
+          init(x, y, z, rho, u);
+          for (int i = 0; i < Q; ++i) f[idx(x, y, z) * Q + i] = equilibriumShifted<double>(i, rho, u[0], u[1], u[2]);
+        }
+  }
+
+  void step(const std::vector<Vec3>& field) {
+    std::vector<double> post = f;
+    for (long n = 0; n < long(post.size() / Q); ++n) {
+      Vec3 F = p.body_force;
+      if (!field.empty())
+        for (int a = 0; a < 3; ++a) F[a] += field[n][a];
+      if (p.collision == CollisionKind::BGK) collideBGK(&post[n * Q], F[0], F[1], F[2], 1 / p.tau);
+      else collideTRT(&post[n * Q], F[0], F[1], F[2], 1 / p.tau, trtOmegaMinus(p.tau, p.trt_magic));
+    }
+    for (long z = 0; z < n3[2]; ++z)
+      for (long y = 0; y < n3[1]; ++y)
+        for (long x = 0; x < n3[0]; ++x)
+          for (int i = 0; i < Q; ++i) {
+            const long xs[3] = {x, y, z};
+            long src[3];
+            bool wall = false;
+            Vec3 uw{0, 0, 0};
+            int walls = 0;
+            for (int a = 0; a < 3; ++a) {
+              src[a] = xs[a] - c[i][a];
+              if (src[a] >= 0 && src[a] < n3[a]) continue;
+              if (box.axes[a].kind == boundary::AxisKind::Walls) {
+                wall = true;
+                const auto& v = src[a] < 0 ? box.axes[a].low_wall_velocity : box.axes[a].high_wall_velocity;
+                for (int b = 0; b < 3; ++b) uw[b] += v[b];
+                ++walls;
+              }
+              src[a] = (src[a] + n3[a]) % n3[a];
+            }
+            double& out = f[idx(x, y, z) * Q + i];
+            if (wall) {
+              const int j = opposite(i);
+              double cu = 0;
+              for (int b = 0; b < 3; ++b) cu += c[j][b] * uw[b] / walls;
+              out = post[idx(x, y, z) * Q + j] - 2 * w[j] * cu / cs2;
+            } else {
+              out = post[idx(src[0], src[1], src[2]) * Q + i];
+            }
+          }
+  }
+
+  double density(long x, long y, long z) const {
+    double r = 1;
+    for (int i = 0; i < Q; ++i) r += f[idx(x, y, z) * Q + i];
+    return r;
+  }
+};
+
+boundary::Box mixedBox() {
+  boundary::Box b = boundary::periodicBox(7, 6, 5);
+  b.axes[1].kind = boundary::AxisKind::Walls;
+  b.axes[2].kind = boundary::AxisKind::Walls;
+  b.axes[2].low_wall_velocity = {0.01, -0.005, 0};
+  b.axes[2].high_wall_velocity = {-0.02, 0, 0};
+  b.axes[1].high_wall_velocity = {0.0, 0, 0.01};
+  return b;
+}
+
+void waveState(long x, long y, long z, double& rho, Vec3& u) {
+  rho = 1 + 0.01 * std::sin(0.9 * x + 0.3 * y) + 0.002 * z;
+  u = {0.02 * std::cos(0.7 * y + 0.2 * z), 0.01 * std::sin(1.1 * x), -0.015 * std::cos(0.5 * x + y)};
+}
+
+class FluidVsReference : public ::testing::TestWithParam<std::tuple<CollisionKind, bool>> {};
+
+TEST_P(FluidVsReference, MatchesTwoArrayPullAfterOddAndEvenSteps) {
+  const auto [collision, with_field] = GetParam();
+  FluidParams p;
+  p.tau = 0.7;
+  p.collision = collision;
+  p.body_force = {1e-4, 0, -2e-5};
+  p.force_field = with_field;
+  const auto box = mixedBox();
+  auto fluid = Fluid::create(box, p);
+  fluid->initialise(waveState);
+  Reference ref(box, p, waveState);
+  std::vector<Vec3> field;
+  if (with_field) {
+    for (long z = 0; z < 5; ++z)
+      for (long y = 0; y < 6; ++y)
+        for (long x = 0; x < 7; ++x) {
+          const Vec3 F{1e-4 * std::sin(x + 2.0 * y), -3e-5 * z, 2e-5 * std::cos(x * z + 1.0)};
+          field.push_back(F);
+          fluid->addForce(x, y, z, F);
+        }
+  }
+  for (int s = 1; s <= 8; ++s) {
+    fluid->step();
+    ref.step(field);
+    if (s < 7) continue;  // compare after an odd (7) and an even (8) number of steps
+    for (long z = 0; z < 5; ++z)
+      for (long y = 0; y < 6; ++y)
+        for (long x = 0; x < 7; ++x) {
+          ASSERT_NEAR(fluid->density(x, y, z), ref.density(x, y, z), 1e-14) << s << " " << x << y << z;
+          double j[3] = {0, 0, 0};
+          for (int i = 0; i < Q; ++i)
+            for (int a = 0; a < 3; ++a) j[a] += c[i][a] * ref.f[ref.idx(x, y, z) * Q + i];
+          const auto u = fluid->velocity(x, y, z);
+          Vec3 F = p.body_force;
+          if (with_field)
+            for (int a = 0; a < 3; ++a) F[a] += field[(z * 6 + y) * 7 + x][a];
+          for (int a = 0; a < 3; ++a)
+            ASSERT_NEAR(u[a], (j[a] + 0.5 * F[a]) / ref.density(x, y, z), 1e-14) << "step " << s << " axis " << a;
+        }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Collisions, FluidVsReference,
+                         ::testing::Combine(::testing::Values(CollisionKind::BGK, CollisionKind::TRT),
+                                            ::testing::Bool()));
+
+// One test body over both precisions (ESPResSo style).
+class FluidPrecision : public ::testing::TestWithParam<Precision> {};
+
+TEST_P(FluidPrecision, SameBitsForOneAndTwoThreads) {
+  FluidParams p;
+  p.tau = 0.62;
+  p.precision = GetParam();
+  p.body_force = {1e-5, 0, 0};
+  p.force_field = true;
+  const auto box = mixedBox();
+  std::vector<double> out[2];
+  for (int t = 1; t <= 2; ++t) {
+    omp_set_num_threads(t);
+    auto f = Fluid::create(box, p);
+    f->initialise(waveState);
+    f->addForce(3, 2, 1, {1e-3, 2e-3, -1e-3});
+    f->run(21);
+    for (long z = 0; z < 5; ++z)
+      for (long y = 0; y < 6; ++y)
+        for (long x = 0; x < 7; ++x) {
+          const auto u = f->velocity(x, y, z);
+          out[t - 1].insert(out[t - 1].end(), u.begin(), u.end());
+          out[t - 1].push_back(f->density(x, y, z));
+        }
+    out[t - 1].push_back(f->totalMass());
+  }
+  omp_set_num_threads(2);
+  ASSERT_EQ(out[0].size(), out[1].size());
+  EXPECT_EQ(0, std::memcmp(out[0].data(), out[1].data(), out[0].size() * sizeof(double)));
+}
+
+TEST_P(FluidPrecision, RestStateStaysAtRest) {
+  FluidParams p;
+  p.precision = GetParam();
+  auto f = Fluid::create(boundary::ductBox(4, 5, 6), p);
+  f->initialise([](long, long, long, double& rho, Vec3& u) { rho = 1; u = {0, 0, 0}; });
+  f->run(11);
+  for (long z = 0; z < 6; ++z) {
+    EXPECT_EQ(f->density(1, 2, z), 1.0);
+    EXPECT_EQ(f->velocity(1, 2, z)[0], 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Precisions, FluidPrecision, ::testing::Values(Precision::FP64, Precision::FP32));
+
+TEST(FluidInput, RejectsTauAtOrBelowHalf) {
+  FluidParams p;
+  p.tau = 0.5;
+  EXPECT_THROW(Fluid::create(boundary::periodicBox(4, 4, 4), p), std::invalid_argument);
+  p.tau = 0.3;
+  EXPECT_THROW(Fluid::create(boundary::periodicBox(4, 4, 4), p), std::invalid_argument);
+  p.tau = std::nan("");
+  EXPECT_THROW(Fluid::create(boundary::periodicBox(4, 4, 4), p), std::invalid_argument);
+}
+
+TEST(FluidInput, RejectsEmptyBox) {
+  EXPECT_THROW(Fluid::create(boundary::periodicBox(4, 0, 4), FluidParams{}), std::invalid_argument);
+}
+
+TEST(FluidInput, ParsesNames) {
+  EXPECT_EQ(parsePrecision("fp32"), Precision::FP32);
+  EXPECT_THROW(parsePrecision("fp16"), std::invalid_argument);
+  EXPECT_EQ(parseCollision("trt"), CollisionKind::TRT);
+  EXPECT_THROW(parseCollision("mrt"), std::invalid_argument);
+}
+
+}  // namespace

@@ -1,0 +1,80 @@
+#include "rung.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "run/version.hpp"
+
+namespace softpair::validation {
+
+bool Report::allPass() const {
+  for (const auto& c : cases)
+    if (!c.pass()) return false;
+  return !cases.empty();
+}
+
+static std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6e", v);
+  return b;
+}
+
+static std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    o += ch;
+  }
+  return o + "\"";
+}
+
+std::string Report::toJson() const {
+  std::ostringstream o;
+  o << "{\"rung\": " << jsonString(rung) << ", \"quick\": " << (quick ? "true" : "false")
+    << ", \"pass\": " << (allPass() ? "true" : "false") << ", \"wall_seconds\": " << jsonNumber(wall_seconds)
+    << ", \"threads\": " << run::maxThreads() << ", \"git_commit\": " << jsonString(run::gitCommit())
+    << ", \"cases\": [";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& c = cases[i];
+    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(c.name) << ", \"error\": " << jsonNumber(c.error)
+      << ", \"tolerance\": " << jsonNumber(c.tolerance) << ", \"pass\": " << (c.pass() ? "true" : "false")
+      << ", \"reference\": " << jsonString(c.reference) << ", \"detail\": " << jsonString(c.detail) << "}";
+  }
+  o << "]}";
+  return o.str();
+}
+
+std::string Report::toText() const {
+  std::ostringstream o;
+  int passed = 0, failed = 0;
+  for (const auto& c : cases) {
+    char b[256];
+    std::snprintf(b, sizeof b, "%-4s %-52s error %.3e  tol %.3e\n", c.pass() ? "ok" : "FAIL", c.name.c_str(), c.error,
+                  c.tolerance);
+    o << b;
+    (c.pass() ? passed : failed)++;
+  }
+  o << "rung " << rung << (quick ? " (quick)" : "") << ": " << passed << " passed, " << failed << " failed\n";
+  return o.str();
+}
+
+std::vector<std::string> rungNames() { return {"fluid"}; }
+
+Report runRung(const std::string& rung, bool quick) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Report r;
+  if (rung == "fluid") r = runFluidRung(quick);
+  else {
+    std::string known;
+    for (const auto& n : rungNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown validation rung '" + rung + "' (known: " + known + ")");
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace softpair::validation

@@ -1,0 +1,34 @@
+#pragma once
+// A rung of the validation ladder reports a list of cases; each compares one
+// measured error against its tolerance, which is stated with its reference.
+#include <string>
+#include <vector>
+
+namespace softpair::validation {
+
+struct Case {
+  std::string name;
+  double error;      // measured (relative unless the name says otherwise)
+  double tolerance;  // pass if error <= tolerance
+  std::string reference;  // what the error is measured against, and at which resolution
+  std::string detail;     // further measured numbers (free text)
+  bool pass() const { return error <= tolerance; }  // NaN fails
+};
+
+struct Report {
+  std::string rung;
+  bool quick = false;
+  std::vector<Case> cases;
+  double wall_seconds = 0;
+  bool allPass() const;
+  std::string toJson() const;
+  std::string toText() const;
+};
+
+// Runs a rung by name ("fluid"); throws std::invalid_argument for unknown rungs.
+Report runRung(const std::string& rung, bool quick);
+std::vector<std::string> rungNames();
+
+Report runFluidRung(bool quick);
+
+}  // namespace softpair::validation
