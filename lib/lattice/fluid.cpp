@@ -4,7 +4,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace softpair::lattice {
@@ -52,46 +57,62 @@ struct AlignedArray {
   AlignedArray& operator=(const AlignedArray&) = delete;
 };
 
-// A lattice link from a fluid node to a halo node. Periodic links copy between
-// the halo slot and the slot of the periodic image; wall links bounce back
-// half-way with the moving-wall term -2 w_j rho0 (c_j.u_w)/cs2 (Ladd 1994).
+// A lattice link from a fluid node to a halo node, as two element offsets into
+// the population array. Periodic links copy between the halo slot and the slot
+// of the periodic image; wall links bounce back half-way with the moving-wall
+// term -2 w_j rho0 (c_j.u_w)/cs2 (Ladd 1994).
 struct PeriodicLink {
-  std::uint32_t halo, image;
-  std::uint8_t dir;
+  std::uint32_t halo, image;  // slot dir at the halo node, slot dir at its image
 };
 template <class S>
 struct WallLink {
-  std::uint32_t halo, fluid;
+  std::uint32_t halo, fluid;  // slot dir at the halo node, slot opposite(dir) at the fluid node
   std::uint8_t dir;
   S correction;
 };
 
+// Layout (AoSoA): each row of constant (y, z) is a sequence of blocks of L
+// consecutive x positions, L = 64 bytes / sizeof(S); a block holds the 19
+// directions one after another, L values (one cache line) each. A block is thus
+// one contiguous 19-line stream, which is what lets the in-place sweep run at
+// the streaming bandwidth (a separate array per direction gives 19 concurrent
+// streams and stalls well below it). Row padding: block 0 holds the left x
+// halo in its last lane, fluid x = 0 starts block 1, and one spare block after
+// the last fluid block holds the right halo.
 template <class S>
 class FluidT final : public Fluid {
+  static constexpr int L = 64 / sizeof(S);
+  static constexpr int kPrefetchBlocks = 4;  // blocks ahead (~5 KB for FP64)
+  typedef S V __attribute__((vector_size(64)));
+  using M = std::conditional_t<sizeof(S) == 8, std::int64_t, std::int32_t>;
+  typedef M VM __attribute__((vector_size(64)));
+
  public:
   FluidT(const boundary::Box& b, const FluidParams& p)
       : Fluid(b, p),
         nx_(b.nodes[0]), ny_(b.nodes[1]), nz_(b.nodes[2]),
-        sx_(nx_ + 2), sy_(ny_ + 2),
-        n_((((nx_ + 2) * (ny_ + 2) * (nz_ + 2)) + 15) / 16 * 16),
-        pops_(std::size_t(n_) * Q),
-        force_(p.force_field ? std::size_t(n_) * 3 : 0) {
-    for (int i = 0; i < Q; ++i) off_[i] = c[i][0] + sx_ * (c[i][1] + sy_ * c[i][2]);
-    relax_.omega_plus = S(1.0 / p.tau);
-    relax_.omega_minus = S(p.collision == CollisionKind::TRT ? trtOmegaMinus(p.tau, p.trt_magic) : 1.0 / p.tau);
+        fluid_blocks_((nx_ + L - 1) / L),
+        blocks_per_row_(fluid_blocks_ + 2),
+        row_(blocks_per_row_ * Q * L),
+        plane_(row_ * (ny_ + 2)),
+        frow_(blocks_per_row_ * 3 * L),
+        fplane_(frow_ * (ny_ + 2)),
+        pops_(checkedSize(plane_ * (nz_ + 2))),
+        force_(p.force_field ? std::size_t(fplane_ * (nz_ + 2)) : 0) {
+    omega_p_ = S(1.0 / p.tau);
+    omega_m_ = S(p.collision == CollisionKind::TRT ? trtOmegaMinus(p.tau, p.trt_magic) : 1.0 / p.tau);
     for (int a = 0; a < 3; ++a) body_[a] = S(p.body_force[a]);
     const bool uniform = body_[0] != S(0) || body_[1] != S(0) || body_[2] != S(0);
     mode_ = p.force_field ? ForceMode::Field : (uniform ? ForceMode::Uniform : ForceMode::None);
+    const int rem = int(nx_ - (fluid_blocks_ - 1) * L);  // fluid lanes in the last block
+    for (int l = 0; l < L; ++l) last_mask_[l] = l < rem ? M(-1) : M(0);
+    last_partial_ = rem < L;
     // First touch with the kernels' static schedule (z slabs).
 #pragma omp parallel for schedule(static)
     for (long z = 0; z < nz_ + 2; ++z) {
-      const long begin = z * sx_ * sy_, end = (z + 1) * sx_ * sy_;
-      for (int i = 0; i < Q; ++i) std::memset(pops_.data + i * n_ + begin, 0, sizeof(S) * (end - begin));
-      if (p.force_field)
-        for (int a = 0; a < 3; ++a) std::memset(force_.data + a * n_ + begin, 0, sizeof(S) * (end - begin));
+      std::memset(pops_.data + z * plane_, 0, sizeof(S) * plane_);
+      if (p.force_field) std::memset(force_.data + z * fplane_, 0, sizeof(S) * fplane_);
     }
-    for (long i = (nz_ + 2) * sx_ * sy_; i < n_; ++i)
-      for (int q = 0; q < Q; ++q) pops_.data[q * n_ + i] = S(0);
     buildLinks();
   }
 
@@ -116,25 +137,23 @@ class FluidT final : public Fluid {
           double rho = 1;
           Vec3 u{0, 0, 0};
           state(x, y, z, rho, u);
-          const long n = index(x, y, z);
           for (int i = 0; i < Q; ++i)
-            pops_.data[i * n_ + n] = S(equilibriumShifted<double>(i, rho, u[0], u[1], u[2]));
+            pops_.data[slot(i, x, y, z)] = S(equilibriumShifted<double>(i, rho, u[0], u[1], u[2]));
         }
   }
 
   double density(long x, long y, long z) const override {
     S g[Q];
-    gather(index(x, y, z), g);
+    gather(x, y, z, g);
     double r = 1;
     for (int i = 0; i < Q; ++i) r += double(g[i]);
     return r;
   }
 
   Vec3 velocity(long x, long y, long z) const override {
-    const long n = index(x, y, z);
     S g[Q];
-    gather(n, g);
-    const Vec3 f = forceAt(n);
+    gather(x, y, z, g);
+    const Vec3 f = forceAt(x, y, z);
     double rho = 1, j[3] = {0, 0, 0};
     for (int i = 0; i < Q; ++i) {
       rho += double(g[i]);
@@ -151,7 +170,7 @@ class FluidT final : public Fluid {
       for (long y = 0; y < ny_; ++y)
         for (long x = 0; x < nx_; ++x) {
           S g[Q];
-          gather(index(x, y, z), g);
+          gather(x, y, z, g);
           double d = 1;
           for (int i = 0; i < Q; ++i) d += double(g[i]);
           s += d;
@@ -170,7 +189,7 @@ class FluidT final : public Fluid {
     for (const auto& l : wall_) {
       const int j = l.dir;
       // Population that left the fluid towards the wall in the last step.
-      const double out = last_even ? double(pops_.data[opposite(j) * n_ + l.fluid]) : double(pops_.data[j * n_ + l.halo]);
+      const double out = double(pops_.data[last_even ? l.fluid : l.halo]);
       const double transfer = 2 * out + 2 * w[j] + double(l.correction);  // f_out + f_back, unshifted
       for (int a = 0; a < 3; ++a) m[a] += c[j][a] * transfer;
     }
@@ -179,12 +198,11 @@ class FluidT final : public Fluid {
 
   void clearForceField() override {
     if (!params_.force_field) throw std::logic_error("fluid has no force field");
-    std::memset(force_.data, 0, sizeof(S) * 3 * n_);
+    std::memset(force_.data, 0, sizeof(S) * fplane_ * (nz_ + 2));
   }
   void addForce(long x, long y, long z, const Vec3& f) override {
     if (!params_.force_field) throw std::logic_error("fluid has no force field");
-    const long n = index(x, y, z);
-    for (int a = 0; a < 3; ++a) force_.data[a * n_ + n] += S(f[a]);
+    for (int a = 0; a < 3; ++a) force_.data[forceSlot(a, x, y, z)] += S(f[a]);
   }
 
   double bytesPerUpdate() const override {
@@ -192,21 +210,34 @@ class FluidT final : public Fluid {
   }
 
  private:
-  long index(long x, long y, long z) const { return (x + 1) + sx_ * ((y + 1) + sy_ * (z + 1)); }
-
-  // The populations of node n at the current time: after an even step they
-  // sit, swapped, in the upstream neighbours' slots.
-  void gather(long n, S* g) const {
-    if (time_ % 2 == 0)
-      for (int i = 0; i < Q; ++i) g[i] = pops_.data[i * n_ + n];
-    else
-      for (int i = 0; i < Q; ++i) g[i] = pops_.data[opposite(i) * n_ + n - off_[i]];
+  static std::size_t checkedSize(long n) {
+    if (double(n) >= 4.0e9) throw std::invalid_argument("box too large: population array exceeds 2^32 elements");
+    return std::size_t(n);
+  }
+  long rowBase(long y, long z) const { return (z + 1) * plane_ + (y + 1) * row_; }
+  // Element offset of population i at node (x, y, z); x in [-1, nx], y, z in [-1, n].
+  long slot(int i, long x, long y, long z) const {
+    const long px = x + L;
+    return rowBase(y, z) + (px / L) * (Q * L) + i * L + px % L;
+  }
+  long forceSlot(int a, long x, long y, long z) const {
+    const long px = x + L;
+    return (z + 1) * fplane_ + (y + 1) * frow_ + (px / L) * (3 * L) + a * L + px % L;
   }
 
-  Vec3 forceAt(long n) const {
+  // The populations of node (x, y, z) at the current time: after an even step
+  // they sit, swapped, in the upstream neighbours' slots.
+  void gather(long x, long y, long z, S* g) const {
+    if (time_ % 2 == 0)
+      for (int i = 0; i < Q; ++i) g[i] = pops_.data[slot(i, x, y, z)];
+    else
+      for (int i = 0; i < Q; ++i) g[i] = pops_.data[slot(opposite(i), x - c[i][0], y - c[i][1], z - c[i][2])];
+  }
+
+  Vec3 forceAt(long x, long y, long z) const {
     Vec3 f{double(body_[0]), double(body_[1]), double(body_[2])};
     if (params_.force_field)
-      for (int a = 0; a < 3; ++a) f[a] += double(force_.data[a * n_ + n]);
+      for (int a = 0; a < 3; ++a) f[a] += double(force_.data[forceSlot(a, x, y, z)]);
     return f;
   }
 
@@ -219,41 +250,158 @@ class FluidT final : public Fluid {
     }
   }
 
-  // The fused collide-and-stream sweep over all fluid nodes. Even: node n reads
-  // slot i of itself and writes slot opposite(i) of itself. Odd: node n owns the
-  // 19 slots (i, n + c_i); it reads the incoming population i from
-  // (opposite(i), n - c_i) and writes the outgoing one to (i, n + c_i).
+  static SOFTPAIR_INLINE V load(const S* p) { return *reinterpret_cast<const V*>(p); }
+  static SOFTPAIR_INLINE void store(S* p, V v) { *reinterpret_cast<V*>(p) = v; }
+
+  // The L values at x positions (block lanes) + s, s in {-1, 0, 1}; p points at
+  // one direction's line in the block, neighbouring blocks are QL away.
+  template <int Sh>
+  static SOFTPAIR_INLINE V loadShifted(const S* p) {
+    if constexpr (Sh == 0) return load(p);
+    else if constexpr (Sh > 0) return __builtin_shuffle(load(p), load(p + Q * L), shiftUp());
+    else return __builtin_shuffle(load(p - Q * L), load(p), shiftDown());
+  }
+  // Writes v to x positions (block lanes) + s; the two touched lines are
+  // read-modified-written, which is safe because in the odd sweep every slot
+  // has exactly one owner and a row's blocks are visited in order by one thread.
+  // As storeShifted, for a block whose lanes are all fluid: with AVX-512 the
+  // vector is rotated by one lane and written with two masked stores, so no
+  // line has to be read back.
+  template <int Sh>
+  static SOFTPAIR_INLINE void storeShiftedFull(S* p, V v) {
+#if defined(__AVX512F__)
+    if constexpr (Sh != 0) {
+      constexpr unsigned all = (1u << L) - 1;
+      // Sh > 0: r = [v[L-1], v[0..L-2]]: lanes 1.. to this line, lane 0 to the next
+      // Sh < 0: r = [v[1..L-1], v[0]]: lanes ..L-2 to this line, lane L-1 to the previous
+      const V r = __builtin_shuffle(v, v, Sh > 0 ? rotateUp() : rotateDown());
+      constexpr unsigned here = Sh > 0 ? all & ~1u : all >> 1;
+      constexpr unsigned there = all & ~here;
+      S* other = Sh > 0 ? p + Q * L : p - Q * L;
+      if constexpr (sizeof(S) == 8) {
+        _mm512_mask_store_pd(p, __mmask8(here), __m512d(r));
+        _mm512_mask_store_pd(other, __mmask8(there), __m512d(r));
+      } else {
+        _mm512_mask_store_ps(p, __mmask16(here), __m512(r));
+        _mm512_mask_store_ps(other, __mmask16(there), __m512(r));
+      }
+      return;
+    }
+#endif
+    storeShifted<Sh>(p, v);
+  }
+
+  template <int Sh>
+  static SOFTPAIR_INLINE void storeShifted(S* p, V v) {
+    if constexpr (Sh == 0) store(p, v);
+    else if constexpr (Sh > 0) {
+      // lanes 1..L-1 of this block <- v[0..L-2]; lane 0 of the next <- v[L-1]
+      store(p, __builtin_shuffle(load(p), v, keepFirstThenShifted()));
+      store(p + Q * L, __builtin_shuffle(load(p + Q * L), v, lastIntoFirst()));
+    } else {
+      // lanes 0..L-2 of this block <- v[1..L-1]; lane L-1 of the previous <- v[0]
+      store(p, __builtin_shuffle(load(p), v, shiftedThenKeepLast()));
+      store(p - Q * L, __builtin_shuffle(load(p - Q * L), v, firstIntoLast()));
+    }
+  }
+  static constexpr VM makeMask(int kind) {
+    VM m{};
+    for (int l = 0; l < L; ++l) {
+      switch (kind) {
+        case 0: m[l] = l + 1; break;                          // [a b] -> a[1..], b[0]
+        case 1: m[l] = L - 1 + l; break;                      // [a b] -> a[L-1], b[0..L-2]
+        case 2: m[l] = l == 0 ? 0 : L + l - 1; break;         // old[0], v[0..L-2]
+        case 3: m[l] = l == 0 ? L + L - 1 : l; break;         // v[L-1], old[1..]
+        case 4: m[l] = l == L - 1 ? L - 1 : L + l + 1; break; // v[1..], old[L-1]
+        default: m[l] = l == L - 1 ? L : l; break;            // old[0..L-2], v[0]
+      }
+    }
+    return m;
+  }
+  static constexpr VM rotateUp() {  // r[l] = v[(l - 1) mod L]
+    VM m{};
+    for (int l = 0; l < L; ++l) m[l] = (l + L - 1) % L;
+    return m;
+  }
+  static constexpr VM rotateDown() {  // r[l] = v[(l + 1) mod L]
+    VM m{};
+    for (int l = 0; l < L; ++l) m[l] = (l + 1) % L;
+    return m;
+  }
+  static constexpr VM shiftUp() { return makeMask(0); }
+  static constexpr VM shiftDown() { return makeMask(1); }
+  static constexpr VM keepFirstThenShifted() { return makeMask(2); }
+  static constexpr VM lastIntoFirst() { return makeMask(3); }
+  static constexpr VM shiftedThenKeepLast() { return makeMask(4); }
+  static constexpr VM firstIntoLast() { return makeMask(5); }
+
+  // The fused collide-and-stream sweep over all fluid nodes, a block of L
+  // nodes at a time. Even: a node reads slot i of itself and writes slot
+  // opposite(i) of itself. Odd: a node owns the 19 slots (i, x + c_i); it reads
+  // the incoming population i from (opposite(i), x - c_i) and writes the
+  // outgoing one to (i, x + c_i). Lanes past nx in a partial last block keep
+  // the old contents of every slot they would write.
   template <bool Even, bool Trt, ForceMode FM>
   void sweep() {
-    S* const base_ptr = pops_.data;
-    const long n_stride = n_;
-    const S* const fxp = force_.data;
+    S* const pops = pops_.data;
+    const S* const force = force_.data;
     const S bx = body_[0], by = body_[1], bz = body_[2];
-    const S om_p = relax_.omega_plus, om_m = relax_.omega_minus;
+    const S om_p = omega_p_, om_m = omega_m_;
+    const VM last_mask = last_mask_;
+    const bool last_partial = last_partial_;
 #pragma omp parallel for schedule(static)
     for (long z = 0; z < nz_; ++z) {
       for (long y = 0; y < ny_; ++y) {
-        const long row = index(0, y, z);
-        S* q[Q];
-        for (int i = 0; i < Q; ++i) q[i] = base_ptr + i * n_stride + row + (Even ? 0 : off_[i]);
-        const S* fx = FM == ForceMode::Field ? fxp + row : nullptr;
-        const S* fy = FM == ForceMode::Field ? fxp + n_stride + row : nullptr;
-        const S* fz = FM == ForceMode::Field ? fxp + 2 * n_stride + row : nullptr;
-#pragma GCC ivdep
-        for (long x = 0; x < nx_; ++x) {
-          S g[Q];
-#pragma GCC unroll 19
-          for (int i = 0; i < Q; ++i) g[i] = Even ? q[i][x] : q[opposite(i)][x];
-          S Fx = 0, Fy = 0, Fz = 0;
-          if constexpr (FM != ForceMode::None) { Fx = bx; Fy = by; Fz = bz; }
-          if constexpr (FM == ForceMode::Field) { Fx += fx[x]; Fy += fy[x]; Fz += fz[x]; }
-          if constexpr (Trt) collideTRT(g, Fx, Fy, Fz, om_p, om_m);
-          else collideBGK(g, Fx, Fy, Fz, om_p);
-#pragma GCC unroll 19
-          for (int i = 0; i < Q; ++i) {
-            if constexpr (Even) q[opposite(i)][x] = g[i];
-            else q[i][x] = g[i];
+        const long row = rowBase(y, z);
+        const long frow = (z + 1) * fplane_ + (y + 1) * frow_;
+        for (long b = 1; b <= fluid_blocks_; ++b) {
+          S* const blk = pops + row + b * (Q * L);
+          const bool masked = last_partial && b == fluid_blocks_;
+          // The hardware prefetcher alone does not run far enough ahead of the
+          // collision work, so ask for the 19 lines this sweep will touch a few
+          // blocks downstream (even: the block itself; odd: the lines
+          // (i, x + c_i) in the neighbouring rows). Harmless past the array end.
+          if constexpr (Even) {
+            const char* ahead = reinterpret_cast<const char*>(blk + kPrefetchBlocks * (Q * L));
+            for (int k = 0; k < Q; ++k) __builtin_prefetch(ahead + 64 * k, 1, 3);
+          } else {
+            const S* ahead = blk + kPrefetchBlocks * (Q * L);
+            auto touch = [&]<int I>() { __builtin_prefetch(ahead + c[I][1] * row_ + c[I][2] * plane_ + I * L, 1, 3); };
+            [&]<int... I>(std::integer_sequence<int, I...>) { (touch.template operator()<I>(), ...); }(
+                std::make_integer_sequence<int, Q>{});
           }
+          V g[Q];
+          auto read = [&]<int I>() {
+            if constexpr (Even) g[I] = load(blk + I * L);
+            else {
+              // incoming I comes from slot opposite(I) of node x - c_I
+              constexpr int O = opposite(I);
+              const long shift = -(c[I][1] * row_ + c[I][2] * plane_);
+              g[I] = loadShifted<-c[I][0]>(blk + shift + O * L);
+            }
+          };
+          [&]<int... I>(std::integer_sequence<int, I...>) { (read.template operator()<I>(), ...); }(
+              std::make_integer_sequence<int, Q>{});
+          V Fx{}, Fy{}, Fz{};
+          if constexpr (FM != ForceMode::None) { Fx += bx; Fy += by; Fz += bz; }
+          if constexpr (FM == ForceMode::Field) {
+            const S* fb = force + frow + b * (3 * L);
+            Fx += load(fb); Fy += load(fb + L); Fz += load(fb + 2 * L);
+          }
+          collide<Trt>(g, Fx, Fy, Fz, om_p, om_m);
+          auto write = [&]<int I>() {
+            if constexpr (Even) {
+              S* p = blk + opposite(I) * L;
+              store(p, masked ? (last_mask ? g[I] : load(p)) : g[I]);
+            } else {
+              const long shift = c[I][1] * row_ + c[I][2] * plane_;
+              S* p = blk + shift + I * L;
+              if (masked) storeShifted<c[I][0]>(p, last_mask ? g[I] : loadShifted<c[I][0]>(p));
+              else storeShiftedFull<c[I][0]>(p, g[I]);
+            }
+          };
+          [&]<int... I>(std::integer_sequence<int, I...>) { (write.template operator()<I>(), ...); }(
+              std::make_integer_sequence<int, Q>{});
         }
       }
     }
@@ -283,16 +431,17 @@ class FluidT final : public Fluid {
               }
             }
             if (!outside) continue;
-            const auto halo = std::uint32_t(index(h[0], h[1], h[2]));
+            const auto halo = std::uint32_t(slot(j, h[0], h[1], h[2]));
             if (wall) {
               // A link through an edge crosses two walls: use their mean velocity.
               double cu = 0;
               for (int b = 0; b < 3; ++b) cu += c[j][b] * uw[b] / crossed_walls;
-              wall_.push_back({halo, std::uint32_t(index(x, y, z)), std::uint8_t(j), S(-2.0 * w[j] * cu / cs2)});
+              wall_.push_back({halo, std::uint32_t(slot(opposite(j), x, y, z)), std::uint8_t(j),
+                               S(-2.0 * w[j] * cu / cs2)});
             } else {
               long im[3];
               for (int a = 0; a < 3; ++a) im[a] = (h[a] + n3[a]) % n3[a];
-              periodic_.push_back({halo, std::uint32_t(index(im[0], im[1], im[2])), std::uint8_t(j)});
+              periodic_.push_back({halo, std::uint32_t(slot(j, im[0], im[1], im[2]))});
             }
           }
         }
@@ -302,45 +451,33 @@ class FluidT final : public Fluid {
   // slots; put into each halo slot the population that the odd step will read.
   void fillHaloAfterEven() {
     S* p = pops_.data;
-    const long ns = n_;
     const long np = long(periodic_.size()), nw = long(wall_.size());
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < np; ++k) {
-      const auto& l = periodic_[k];
-      p[l.dir * ns + l.halo] = p[l.dir * ns + l.image];
-    }
+    for (long k = 0; k < np; ++k) p[periodic_[k].halo] = p[periodic_[k].image];
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < nw; ++k) {
-      const auto& l = wall_[k];
-      p[l.dir * ns + l.halo] = p[opposite(l.dir) * ns + l.fluid] + l.correction;
-    }
+    for (long k = 0; k < nw; ++k) p[wall_[k].halo] = p[wall_[k].fluid] + wall_[k].correction;
   }
 
   // After an odd step the halo holds what streamed out of the box; hand it to
   // the periodic image or bounce it back into the node it came from.
   void returnHaloAfterOdd() {
     S* p = pops_.data;
-    const long ns = n_;
     const long np = long(periodic_.size()), nw = long(wall_.size());
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < np; ++k) {
-      const auto& l = periodic_[k];
-      p[l.dir * ns + l.image] = p[l.dir * ns + l.halo];
-    }
+    for (long k = 0; k < np; ++k) p[periodic_[k].image] = p[periodic_[k].halo];
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < nw; ++k) {
-      const auto& l = wall_[k];
-      p[opposite(l.dir) * ns + l.fluid] = p[l.dir * ns + l.halo] + l.correction;
-    }
+    for (long k = 0; k < nw; ++k) p[wall_[k].fluid] = p[wall_[k].halo] + wall_[k].correction;
   }
 
-  const long nx_, ny_, nz_, sx_, sy_, n_;
-  long off_[Q];
+  const long nx_, ny_, nz_;
+  const long fluid_blocks_, blocks_per_row_, row_, plane_, frow_, fplane_;
   AlignedArray<S> pops_;
   AlignedArray<S> force_;
-  Relaxation<S> relax_{};
+  S omega_p_, omega_m_;
   S body_[3];
   ForceMode mode_;
+  VM last_mask_{};
+  bool last_partial_ = false;
   std::vector<PeriodicLink> periodic_;
   std::vector<WallLink<S>> wall_;
 };

@@ -41,29 +41,36 @@ void triad(double* a, const double* b, const double* c, double s, std::size_t n)
   }
 }
 
-BandwidthResult triadBandwidth(std::size_t working_set_bytes, int repetitions) {
-  const std::size_t n = std::max<std::size_t>(working_set_bytes / (3 * sizeof(double)), 1 << 16);
-  auto alloc = [n] {
-    auto* p = static_cast<double*>(std::aligned_alloc(64, ((n * sizeof(double) + 63) / 64) * 64));
+TriadProbe::TriadProbe(std::size_t working_set_bytes)
+    : n_(std::max<std::size_t>(working_set_bytes / (3 * sizeof(double)), 1 << 16)) {
+  auto alloc = [this] {
+    auto* p = static_cast<double*>(std::aligned_alloc(64, ((n_ * sizeof(double) + 63) / 64) * 64));
     if (!p) throw std::bad_alloc();
     return p;
   };
-  double *a = alloc(), *b = alloc(), *c = alloc();
+  a_ = alloc(); b_ = alloc(); c_ = alloc();
   // First touch with the same thread layout as the triad.
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) { a[i] = 0; b[i] = 1; c[i] = 2; }
-  triad(a, b, c, 0.5, n);  // warm-up
-  std::vector<double> gbs;
-  for (int r = 0; r < std::max(repetitions, 1); ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    triad(a, b, c, 0.5, n);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    gbs.push_back(3.0 * sizeof(double) * n / s / 1e9);
-  }
-  volatile double sink = a[n / 2];
+  for (std::size_t i = 0; i < n_; ++i) { a_[i] = 0; b_[i] = 1; c_[i] = 2; }
+  triad(a_, b_, c_, 0.5, n_);  // warm-up
+}
+
+TriadProbe::~TriadProbe() { std::free(a_); std::free(b_); std::free(c_); }
+
+double TriadProbe::measureGBs() {
+  const auto t0 = std::chrono::steady_clock::now();
+  triad(a_, b_, c_, 0.5, n_);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  volatile double sink = a_[n_ / 2];
   (void)sink;
-  std::free(a); std::free(b); std::free(c);
-  return {median(gbs), *std::max_element(gbs.begin(), gbs.end()), 3 * n * sizeof(double)};
+  return double(bytes()) / s / 1e9;
+}
+
+BandwidthResult triadBandwidth(std::size_t working_set_bytes, int repetitions) {
+  TriadProbe probe(working_set_bytes);
+  std::vector<double> gbs;
+  for (int r = 0; r < std::max(repetitions, 1); ++r) gbs.push_back(probe.measureGBs());
+  return {median(gbs), *std::max_element(gbs.begin(), gbs.end()), probe.bytes()};
 }
 
 }  // namespace softpair::perf

@@ -16,6 +16,22 @@ struct BandwidthResult {
 
 BandwidthResult triadBandwidth(std::size_t working_set_bytes, int repetitions);
 
+// Triad arrays kept alive so that a benchmark can interleave bandwidth probes
+// with kernel timings (the machine's bandwidth drifts on shared hosts).
+class TriadProbe {
+ public:
+  explicit TriadProbe(std::size_t working_set_bytes);
+  ~TriadProbe();
+  TriadProbe(const TriadProbe&) = delete;
+  TriadProbe& operator=(const TriadProbe&) = delete;
+  double measureGBs();  // one timed triad pass
+  std::size_t bytes() const { return 3 * n_ * sizeof(double); }
+
+ private:
+  std::size_t n_;
+  double *a_, *b_, *c_;
+};
+
 // Pure helper for the triad, exposed for tests: a[i] = b[i] + s * c[i].
 void triad(double* a, const double* b, const double* c, double s, std::size_t n);
 

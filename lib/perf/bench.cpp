@@ -18,27 +18,33 @@ BenchResult runBench(const BenchConfig& cfg) {
   BenchResult r;
   r.threads = cfg.threads;
   r.nodes = cfg.box.fluidNodes();
+  r.bytes_per_update = fluid->bytesPerUpdate();
   r.steps = cfg.steps > 0 ? cfg.steps : std::max(4L, long(1.5e8 / double(r.nodes)));
   r.steps += r.steps % 2;  // whole AA pairs: even and odd sweeps differ in access pattern
-  fluid->run(2);           // warm-up (page faults, link lists)
+  // Same thread count, working set as large as the populations.
+  TriadProbe probe(std::size_t(double(r.nodes) * lattice::Q * (cfg.fluid.precision == lattice::Precision::FP64 ? 8 : 4)));
+  fluid->run(2);  // warm-up (page faults, link lists)
+  // Each repetition times the kernel and then the triad right after it, so a
+  // drift of the shared machine's bandwidth hits both sides of the ratio.
+  std::vector<double> bw, fraction;
   for (int rep = 0; rep < std::max(cfg.repetitions, 1); ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
     fluid->run(r.steps);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.mlups.push_back(double(r.nodes) * r.steps / s / 1e6);
+    const double mlups = double(r.nodes) * r.steps / s / 1e6;
+    std::vector<double> probes;
+    for (int k = 0; k < 3; ++k) probes.push_back(probe.measureGBs());
+    const double gbs = *std::max_element(probes.begin(), probes.end());
+    r.mlups.push_back(mlups);
+    bw.push_back(gbs);
+    fraction.push_back(mlups * r.bytes_per_update / 1e3 / gbs);
   }
   r.mlups_median = median(r.mlups);
   r.mlups_best = *std::max_element(r.mlups.begin(), r.mlups.end());
-  // Same thread count, working set as large as the populations.
-  const double pop_bytes = double(r.nodes) * lattice::Q *
-                           (cfg.fluid.precision == lattice::Precision::FP64 ? 8.0 : 4.0);
-  fluid.reset();
-  const BandwidthResult bw = triadBandwidth(std::size_t(pop_bytes), std::max(cfg.repetitions, 5));
-  r.bandwidth_gbs = bw.median_gbs;
-  r.bandwidth_best_gbs = bw.best_gbs;
-  r.bytes_per_update = lattice::Fluid::create(boundary::periodicBox(1, 1, 1), cfg.fluid)->bytesPerUpdate();
+  r.bandwidth_gbs = median(bw);
+  r.bandwidth_best_gbs = *std::max_element(bw.begin(), bw.end());
   r.roofline_mlups = r.bandwidth_gbs * 1e9 / r.bytes_per_update / 1e6;
-  r.roofline_fraction = r.mlups_median / r.roofline_mlups;
+  r.roofline_fraction = median(fraction);
   return r;
 }
 
@@ -53,7 +59,7 @@ std::string BenchResult::toJson(const BenchConfig& cfg) const {
     << ", \"mlups_best\": " << mlups_best << ", \"mlups_repetitions\": [";
   for (std::size_t i = 0; i < mlups.size(); ++i) o << (i ? ", " : "") << mlups[i];
   o << "], \"bandwidth_gbs\": " << bandwidth_gbs << ", \"bandwidth_best_gbs\": " << bandwidth_best_gbs
-    << ", \"bandwidth_method\": \"triad a=b+s*c, non-temporal stores, 24 B/element\""
+    << ", \"bandwidth_method\": \"triad a=b+s*c, non-temporal stores, 24 B/element, best of 3 after each kernel repetition\""
     << ", \"bytes_per_update\": " << bytes_per_update << ", \"roofline_mlups\": " << roofline_mlups
     << ", \"roofline_fraction\": " << roofline_fraction << ", \"git_commit\": \"" << run::gitCommit()
     << "\", \"build\": \"" << run::buildDescription() << "\"}";

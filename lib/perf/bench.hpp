@@ -26,7 +26,7 @@ struct BenchResult {
   double bandwidth_gbs = 0, bandwidth_best_gbs = 0;  // triad, median and best
   double bytes_per_update = 0;
   double roofline_mlups = 0;      // bandwidth / bytes per update
-  double roofline_fraction = 0;   // median MLUPS / roofline MLUPS
+  double roofline_fraction = 0;   // median over repetitions of (MLUPS x bytes) / triad bandwidth measured right after
   std::string toJson(const BenchConfig& cfg) const;
 };
 

@@ -84,8 +84,8 @@ struct Reference {
   }
 };
 
-boundary::Box mixedBox() {
-  boundary::Box b = boundary::periodicBox(7, 6, 5);
+boundary::Box mixedBox(long nx = 7) {
+  boundary::Box b = boundary::periodicBox(nx, 6, 5);
   b.axes[1].kind = boundary::AxisKind::Walls;
   b.axes[2].kind = boundary::AxisKind::Walls;
   b.axes[2].low_wall_velocity = {0.01, -0.005, 0};
@@ -99,53 +99,68 @@ void waveState(long x, long y, long z, double& rho, Vec3& u) {
   u = {0.02 * std::cos(0.7 * y + 0.2 * z), 0.01 * std::sin(1.1 * x), -0.015 * std::cos(0.5 * x + y)};
 }
 
-class FluidVsReference : public ::testing::TestWithParam<std::tuple<CollisionKind, bool>> {};
+// x lengths chosen against the vector blocks (8 lanes FP64, 16 FP32): a single
+// partial block, exactly one or two full blocks, full blocks plus a partial one.
+using RefParam = std::tuple<CollisionKind, bool, long, Precision>;
+class FluidVsReference : public ::testing::TestWithParam<RefParam> {};
 
 TEST_P(FluidVsReference, MatchesTwoArrayPullAfterOddAndEvenSteps) {
-  const auto [collision, with_field] = GetParam();
+  const auto [collision, with_field, nx, precision] = GetParam();
   FluidParams p;
   p.tau = 0.7;
   p.collision = collision;
+  p.precision = precision;
   p.body_force = {1e-4, 0, -2e-5};
   p.force_field = with_field;
-  const auto box = mixedBox();
+  const auto box = mixedBox(nx);
+  const long ny = 6, nz = 5;
   auto fluid = Fluid::create(box, p);
   fluid->initialise(waveState);
   Reference ref(box, p, waveState);
   std::vector<Vec3> field;
   if (with_field) {
-    for (long z = 0; z < 5; ++z)
-      for (long y = 0; y < 6; ++y)
-        for (long x = 0; x < 7; ++x) {
+    for (long z = 0; z < nz; ++z)
+      for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
           const Vec3 F{1e-4 * std::sin(x + 2.0 * y), -3e-5 * z, 2e-5 * std::cos(x * z + 1.0)};
           field.push_back(F);
           fluid->addForce(x, y, z, F);
         }
   }
+  // FP64 agrees to round-off; FP32 storage to its precision (populations
+  // ~1e-2 stored with epsilon 6e-8, 8 steps).
+  const double tol_rho = precision == Precision::FP64 ? 1e-14 : 2e-6;
+  const double tol_u = precision == Precision::FP64 ? 1e-14 : 2e-6;
   for (int s = 1; s <= 8; ++s) {
     fluid->step();
     ref.step(field);
     if (s < 7) continue;  // compare after an odd (7) and an even (8) number of steps
-    for (long z = 0; z < 5; ++z)
-      for (long y = 0; y < 6; ++y)
-        for (long x = 0; x < 7; ++x) {
-          ASSERT_NEAR(fluid->density(x, y, z), ref.density(x, y, z), 1e-14) << s << " " << x << y << z;
+    for (long z = 0; z < nz; ++z)
+      for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
+          ASSERT_NEAR(fluid->density(x, y, z), ref.density(x, y, z), tol_rho) << s << " " << x << y << z;
           double j[3] = {0, 0, 0};
           for (int i = 0; i < Q; ++i)
             for (int a = 0; a < 3; ++a) j[a] += c[i][a] * ref.f[ref.idx(x, y, z) * Q + i];
           const auto u = fluid->velocity(x, y, z);
           Vec3 F = p.body_force;
           if (with_field)
-            for (int a = 0; a < 3; ++a) F[a] += field[(z * 6 + y) * 7 + x][a];
+            for (int a = 0; a < 3; ++a) F[a] += field[(z * ny + y) * nx + x][a];
           for (int a = 0; a < 3; ++a)
-            ASSERT_NEAR(u[a], (j[a] + 0.5 * F[a]) / ref.density(x, y, z), 1e-14) << "step " << s << " axis " << a;
+            ASSERT_NEAR(u[a], (j[a] + 0.5 * F[a]) / ref.density(x, y, z), tol_u)
+                << "step " << s << " node " << x << "," << y << "," << z << " axis " << a;
         }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Collisions, FluidVsReference,
+INSTANTIATE_TEST_SUITE_P(Fp64, FluidVsReference,
                          ::testing::Combine(::testing::Values(CollisionKind::BGK, CollisionKind::TRT),
-                                            ::testing::Bool()));
+                                            ::testing::Bool(), ::testing::Values(1L, 7L, 8L, 16L, 19L),
+                                            ::testing::Values(Precision::FP64)));
+INSTANTIATE_TEST_SUITE_P(Fp32, FluidVsReference,
+                         ::testing::Combine(::testing::Values(CollisionKind::BGK, CollisionKind::TRT),
+                                            ::testing::Bool(), ::testing::Values(7L, 16L, 35L),
+                                            ::testing::Values(Precision::FP32)));
 
 // One test body over both precisions (ESPResSo style).
 class FluidPrecision : public ::testing::TestWithParam<Precision> {};
@@ -156,7 +171,7 @@ TEST_P(FluidPrecision, SameBitsForOneAndTwoThreads) {
   p.precision = GetParam();
   p.body_force = {1e-5, 0, 0};
   p.force_field = true;
-  const auto box = mixedBox();
+  const auto box = mixedBox(19);  // full and partial vector blocks
   std::vector<double> out[2];
   for (int t = 1; t <= 2; ++t) {
     omp_set_num_threads(t);
@@ -166,7 +181,7 @@ TEST_P(FluidPrecision, SameBitsForOneAndTwoThreads) {
     f->run(21);
     for (long z = 0; z < 5; ++z)
       for (long y = 0; y < 6; ++y)
-        for (long x = 0; x < 7; ++x) {
+        for (long x = 0; x < 19; ++x) {
           const auto u = f->velocity(x, y, z);
           out[t - 1].insert(out[t - 1].end(), u.begin(), u.end());
           out[t - 1].push_back(f->density(x, y, z));
