@@ -111,4 +111,22 @@ double addBendingForces(const std::vector<Vec3>& x, const std::vector<Edge>& edg
   return E;
 }
 
+double julicherBendingEnergy(const std::vector<Vec3>& x, const std::vector<Face>& faces,
+                             const std::vector<Edge>& edges, double kb) {
+  std::vector<double> M(x.size(), 0.0), A(x.size(), 0.0);
+  for (const auto& e : edges) {
+    const double q = 0.25 * (x[e.b] - x[e.a]).norm() * dihedralAngle(x, e);
+    M[e.a] += q;
+    M[e.b] += q;
+  }
+  for (const auto& f : faces) {
+    const double a3 = 0.5 * faceNormal(x, f).norm() / 3.0;
+    for (int k = 0; k < 3; ++k) A[f[k]] += a3;
+  }
+  double E = 0;
+  for (size_t v = 0; v < x.size(); ++v)
+    if (A[v] > 0) E += 2.0 * kb * M[v] * M[v] / A[v];
+  return E;
+}
+
 }  // namespace softpair::membrane

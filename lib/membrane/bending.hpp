@@ -38,4 +38,14 @@ double bendingEnergy(const std::vector<Vec3>& x, const std::vector<Edge>& edges,
 double addBendingForces(const std::vector<Vec3>& x, const std::vector<Edge>& edges,
                         const std::vector<double>& theta0, double kappa_b, std::vector<Vec3>& f);
 
+// A converging discretisation of eq. (3) with H0 = 0, energy only (a
+// diagnostic: the solver's forces come from the dihedral model above). After
+// Jülicher (J. Phys. II France 1996) / Gompper & Kroll: the integrated mean
+// curvature of vertex v is M_v = (1/4) Σ_{edges at v} l_e θ_e and its area
+// A_v = (1/3) Σ_{faces at v} A_f, so with H = 2 H_mean (the trace, eq. 3)
+//   E = Σ_v (κb/2)(2 M_v/A_v)² A_v = 2 κb Σ_v M_v²/A_v,
+// which is 8πκb for a sphere of any radius in the continuum limit.
+double julicherBendingEnergy(const std::vector<Vec3>& x, const std::vector<Face>& faces,
+                             const std::vector<Edge>& edges, double kappa_b);
+
 }  // namespace softpair::membrane

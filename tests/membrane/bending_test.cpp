@@ -120,3 +120,19 @@ TEST(Bending, IcosphereEnergyNear8PiKappaB) {
     prev = E / target;
   }
 }
+
+// The energy-only Jülicher discretisation converges to 8πκb on icospheres,
+// unlike the dihedral model (which stays at ≈ 1.035 × 8πκb).
+TEST(Bending, JulicherEnergyConvergesTo8PiKappaB) {
+  const double kb = 0.5, target = 8 * std::numbers::pi * kb;
+  double prevErr = 1;
+  for (int k : {2, 3, 4, 5}) {
+    const Mesh m = icosphere(k, 2.0);
+    const double E = julicherBendingEnergy(m.vertices, m.faces, buildEdges(m), kb);
+    const double err = std::abs(E / target - 1);
+    std::printf("[bending] Juelicher, icosphere %5d faces: E/(8 pi kb) = %.5f\n", m.numFaces(), E / target);
+    EXPECT_LT(err, 0.5 * prevErr) << m.numFaces();
+    prevErr = err;
+  }
+  EXPECT_LT(prevErr, 2e-3);
+}
