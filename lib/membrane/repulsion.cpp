@@ -166,6 +166,24 @@ double addRepulsionForces(const NodeSet& n, const RepulsionParams& p, std::vecto
   return U;
 }
 
+double addCapsuleRepulsion(const std::vector<const std::vector<Vec3>*>& x, const RepulsionParams& p,
+                           const std::vector<std::vector<Vec3>*>& f) {
+  if (x.size() != f.size()) throw std::invalid_argument("addCapsuleRepulsion: x/f capsule count mismatch");
+  NodeSet nodes;
+  for (size_t c = 0; c < x.size(); ++c) {
+    if (f[c]->size() != x[c]->size())
+      throw std::invalid_argument("addCapsuleRepulsion: force array size mismatch for capsule " + std::to_string(c));
+    nodes.x.insert(nodes.x.end(), x[c]->begin(), x[c]->end());
+    nodes.owner.insert(nodes.owner.end(), x[c]->size(), static_cast<int>(c));
+  }
+  std::vector<Vec3> all(nodes.x.size(), Vec3::Zero());
+  const double U = addRepulsionForces(nodes, p, all);
+  size_t k = 0;
+  for (size_t c = 0; c < x.size(); ++c)
+    for (auto& fi : *f[c]) fi += all[k++];
+  return U;
+}
+
 double repulsionEnergy(const NodeSet& n, const RepulsionParams& p) {
   double U = 0;
   for (const auto& [i, j] : neighbourPairsCellList(n, p))

@@ -60,6 +60,12 @@ std::vector<std::pair<int, int>> neighbourPairsBruteForce(const NodeSet& nodes, 
 double addRepulsionForces(const NodeSet& nodes, const RepulsionParams& p, std::vector<Vec3>& f);
 double repulsionEnergy(const NodeSet& nodes, const RepulsionParams& p);
 
+// Convenience for whole capsules: capsule c's vertices x[c] get owner c and
+// their repulsion forces are added to f[c] (f[c].size() == x[c].size()).
+// Returns the total potential energy.
+double addCapsuleRepulsion(const std::vector<const std::vector<Vec3>*>& x, const RepulsionParams& p,
+                           const std::vector<std::vector<Vec3>*>& f);
+
 // Minimum-image separation x_j - x_i under p.period.
 Vec3 separation(const RepulsionParams& p, const Vec3& xi, const Vec3& xj);
 

@@ -141,3 +141,24 @@ TEST(Repulsion, ForcesBalanceAndDeriveFromEnergy) {
   const auto fd = fdForces(energy, few, 1e-7);
   EXPECT_LT(relativeError(f, fd), 1e-5);
 }
+
+// Two k = 3 icospheres (a = 5, edge ≈ 0.75) with a gap of 0.4 between their
+// poles: only nodes near the gap interact, the forces push the capsules apart,
+// and the two capsules' totals are equal and opposite.
+TEST(Repulsion, TwoCapsulesPushApart) {
+  const Mesh m1 = icosphere(3, 5.0, Vec3(0, 0, 0));
+  const Mesh m2 = icosphere(3, 5.0, Vec3(10.4, 0.1, -0.05));
+  const RepulsionParams p = defaultRepulsion(0.02, 0.05);
+  std::vector<Vec3> f1(m1.vertices.size(), Vec3::Zero()), f2(m2.vertices.size(), Vec3::Zero());
+  const double U = addCapsuleRepulsion({&m1.vertices, &m2.vertices}, p, {&f1, &f2});
+  EXPECT_GT(U, 0.0);
+  const Vec3 F1 = netForce(f1), F2 = netForce(f2);
+  EXPECT_LT(F1.x(), 0.0);
+  EXPECT_GT(F2.x(), 0.0);
+  EXPECT_LT((F1 + F2).norm(), 1e-14 * F2.norm());
+  for (size_t i = 0; i < f1.size(); ++i) {
+    if (m1.vertices[i].x() < 4.0) {
+      EXPECT_EQ(f1[i].norm(), 0.0);
+    }
+  }
+}
