@@ -3,6 +3,8 @@
 add_library(softpair_lib STATIC
   lattice/fluid.cpp
   boundary/box.cpp
+  coupling/immersed_boundary.cpp
+  coupling/kernels.cpp
   analysis/duct_flow.cpp
   analysis/fit.cpp
   perf/bandwidth.cpp

@@ -9,6 +9,8 @@ endfunction()
 softpair_test(lattice_collision_test lattice/collision_test.cpp)
 softpair_test(lattice_fluid_test lattice/fluid_test.cpp)
 softpair_test(boundary_box_test boundary/box_test.cpp)
+softpair_test(coupling_kernels_test coupling/kernels_test.cpp)
+softpair_test(coupling_immersed_boundary_test coupling/immersed_boundary_test.cpp)
 softpair_test(perf_bandwidth_test perf/bandwidth_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/membrane/CMakeLists.txt)
   add_subdirectory(membrane)
@@ -18,3 +20,6 @@ endif()
 # exits non-zero when a case misses its tolerance.
 add_test(NAME validate_fluid_quick COMMAND softpair validate fluid --quick --json)
 set_tests_properties(validate_fluid_quick PROPERTIES TIMEOUT 900)
+
+# The CLI refuses bad input with a one-line message and exit status 2.
+add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:softpair>)

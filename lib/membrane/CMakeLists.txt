@@ -10,5 +10,5 @@ add_library(softpair_membrane STATIC
   capsule.cpp
 )
 target_include_directories(softpair_membrane PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_compile_options(softpair_membrane PRIVATE -O3 -Wall -Wextra -march=native)
+target_compile_options(softpair_membrane PRIVATE ${SOFTPAIR_FLAGS})
 target_link_libraries(softpair_membrane PUBLIC Eigen3::Eigen)

@@ -1,0 +1,52 @@
+#pragma once
+// Immersed-boundary coupling between a lattice and Lagrangian points (membrane
+// vertices): velocity interpolation and force spreading with one kernel.
+// Positions are in lattice units with fluid node (i, j, k) at (i, j, k); walls
+// sit at -1/2 and n - 1/2 on wall axes. Points may carry unwrapped coordinates
+// on periodic axes (indices are wrapped, positions are not).
+//
+// Next to a wall, stencil nodes beyond it are not fluid: interpolation gives
+// them the wall's velocity (no-slip continued), spreading drops their share
+// (reported by spread(), so a scene can check it stays zero). Capsules in the
+// paper's scenes stay more than a kernel half-width from the walls.
+#include <array>
+#include <vector>
+
+#include "boundary/box.hpp"
+#include "coupling/kernels.hpp"
+#include "lattice/fluid.hpp"
+
+namespace softpair::coupling {
+
+using Vec3 = std::array<double, 3>;
+
+// One axis of a point's stencil: up to 4 node indices and weights; index -1
+// marks a node beyond a wall (side: low or high wall).
+struct AxisStencil {
+  int count = 0;
+  long index[4];
+  double weight[4];
+  int beyond_wall[4];  // 0: fluid node; -1: beyond the low wall; +1: beyond the high wall
+};
+
+AxisStencil axisStencil(Kernel k, double position, long nodes, bool periodic);
+
+class ImmersedBoundary {
+ public:
+  ImmersedBoundary(const boundary::Box& box, Kernel kernel) : box_(box), kernel_(kernel) {}
+  Kernel kernel() const { return kernel_; }
+
+  // U[p] = sum over stencil nodes of u(node) * weight (the fluid's velocity
+  // includes the half-force term of the force field it holds).
+  void interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points, std::vector<Vec3>& U) const;
+
+  // Adds F[p] * weight to the fluid's force field at every stencil node, in a
+  // fixed order (deterministic). Returns the force dropped beyond walls.
+  Vec3 spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F) const;
+
+ private:
+  boundary::Box box_;
+  Kernel kernel_;
+};
+
+}  // namespace softpair::coupling

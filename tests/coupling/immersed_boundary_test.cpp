@@ -1,0 +1,89 @@
+// Interpolation and spreading (lib/coupling/immersed_boundary.hpp).
+#include "coupling/immersed_boundary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace softpair;
+using namespace softpair::coupling;
+
+namespace {
+
+std::vector<Vec3> somePoints(double shift) {
+  std::vector<Vec3> p;
+  for (int k = 0; k < 40; ++k)
+    p.push_back({3.3 + 0.37 * k + shift, 4.1 + std::sin(0.7 * k) * 2.2, 5.05 + std::cos(1.3 * k) * 1.9});
+  return p;
+}
+
+class PerKernel : public ::testing::TestWithParam<Kernel> {};
+
+TEST_P(PerKernel, SpreadsTheTotalForceExactly) {
+  // Periodic in x and y (points straddle the x boundary), walls in z far away.
+  boundary::Box box = boundary::periodicBox(12, 10, 12);
+  box.axes[2].kind = boundary::AxisKind::Walls;
+  lattice::FluidParams fp;
+  fp.force_field = true;
+  auto fluid = lattice::Fluid::create(box, fp);
+  ImmersedBoundary ib(box, GetParam());
+  auto pts = somePoints(-4.0);  // x from -0.7 to 13.7: across both periodic ends
+  std::vector<Vec3> F;
+  Vec3 total{0, 0, 0};
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    F.push_back({1e-3 * std::sin(1.0 * k), -2e-3 + 1e-4 * k, 5e-4 * std::cos(2.0 * k)});
+    for (int d = 0; d < 3; ++d) total[d] += F.back()[d];
+  }
+  fluid->initialise([](long, long, long, double& rho, Vec3& u) { rho = 1; u = {0, 0, 0}; });
+  const Vec3 dropped = ib.spread(*fluid, pts, F);
+  EXPECT_EQ(dropped[0], 0.0);
+  // Read the field back through the velocity: u = F/(2 rho) at rest.
+  Vec3 sum{0, 0, 0};
+  for (long z = 0; z < 12; ++z)
+    for (long y = 0; y < 10; ++y)
+      for (long x = 0; x < 12; ++x) {
+        const auto u = fluid->velocity(x, y, z);
+        for (int d = 0; d < 3; ++d) sum[d] += 2 * u[d];
+      }
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(sum[d], total[d], 1e-15);
+}
+
+TEST_P(PerKernel, InterpolatesLinearFieldsExactly) {
+  boundary::Box box = boundary::periodicBox(24, 14, 12);  // wide enough that no stencil wraps
+  auto fluid = lattice::Fluid::create(box, lattice::FluidParams{});
+  auto field = [](double x, double y, double z) {
+    return Vec3{0.01 + 1e-3 * y - 5e-4 * z, -2e-3 + 4e-4 * x, 3e-4 * x + 2e-4 * y + 1e-4 * z};
+  };
+  fluid->initialise([&](long x, long y, long z, double& rho, Vec3& u) {
+    rho = 1;
+    u = field(x, y, z);
+  });
+  ImmersedBoundary ib(box, GetParam());
+  const auto pts = somePoints(0.0);  // interior: stencils do not wrap
+  std::vector<Vec3> U;
+  ib.interpolate(*fluid, pts, U);
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const Vec3 e = field(pts[k][0], pts[k][1], pts[k][2]);
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(U[k][d], e[d], 1e-15) << name(GetParam()) << " point " << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, PerKernel, ::testing::Values(Kernel::TwoPoint, Kernel::ThreePoint, Kernel::FourPoint));
+
+TEST(ImmersedBoundary, NextToAWallUsesWallVelocityAndReportsDroppedForce) {
+  boundary::Box box = boundary::periodicBox(8, 8, 8);
+  box.axes[2].kind = boundary::AxisKind::Walls;
+  box.axes[2].low_wall_velocity = {0.02, 0, 0};
+  lattice::FluidParams fp;
+  fp.force_field = true;
+  auto fluid = lattice::Fluid::create(box, fp);
+  fluid->initialise([](long, long, long, double& rho, Vec3& u) { rho = 1; u = {0, 0, 0}; });
+  ImmersedBoundary ib(box, Kernel::ThreePoint);
+  std::vector<Vec3> U;
+  ib.interpolate(*fluid, {{4.0, 4.0, -0.2}}, U);  // stencil nodes z = -1 (beyond wall), 0, 1
+  EXPECT_NEAR(U[0][0], 0.02 * phi3(-1 + 0.2), 1e-15);
+  const Vec3 dropped = ib.spread(*fluid, {{4.0, 4.0, -0.2}}, {{1.0, 0, 0}});
+  EXPECT_NEAR(dropped[0], phi3(-1 + 0.2), 1e-15);
+}
+
+}  // namespace
