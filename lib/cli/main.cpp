@@ -87,7 +87,7 @@ int validate(cli::Args& a) {
 int demo(cli::Args& a) {
   scene::DuctFlowConfig cfg;
   const std::filesystem::path out = a.text("out", "out/demo");
-  cfg.nodes_short = a.integer("nodes", 20);
+  cfg.nodes_short = a.integer("nodes", 40);
   cfg.reynolds = a.number("re", 10.0);
   cfg.fluid = fluidOptions(a);
   a.finish();

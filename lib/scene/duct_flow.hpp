@@ -10,7 +10,7 @@
 namespace softpair::scene {
 
 struct DuctFlowConfig {
-  long nodes_short = 20;   // fluid nodes across the short side 2h (z)
+  long nodes_short = 40;   // fluid nodes across the short side 2h (z); the paper has 80 (a = 16)
   double aspect = 2.0;     // w/h: 2w = aspect * 2h nodes across y
   double reynolds = 10.0;  // Re_c = U_max h / nu, reference length h (conventions.md)
   lattice::FluidParams fluid;  // tau, collision, precision; body force is derived

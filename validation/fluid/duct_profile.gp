@@ -7,9 +7,9 @@ set multiplot layout 1,2 title "Steady flow in a rectangular duct (w/h = 2): Sof
 set xlabel "z / h (short side)"
 set ylabel "u / U_{max}"
 set key bottom center
-plot datafile using ($1 eq "z" ? $2 : 1/0):3 with points pt 7 ps 0.8 title "LB", \
-     "" using ($1 eq "z" ? $2 : 1/0):4 with lines lw 2 title "series"
+plot datafile using (strcol(1) eq "z" ? $2 : 1/0):3 with points pt 7 ps 0.8 title "LB", \
+     "" using (strcol(1) eq "z" ? $2 : 1/0):4 with lines lw 2 title "series"
 set xlabel "y / h (long side)"
-plot datafile using ($1 eq "y" ? $2 : 1/0):3 with points pt 7 ps 0.8 title "LB", \
-     "" using ($1 eq "y" ? $2 : 1/0):4 with lines lw 2 title "series"
+plot datafile using (strcol(1) eq "y" ? $2 : 1/0):3 with points pt 7 ps 0.8 title "LB", \
+     "" using (strcol(1) eq "y" ? $2 : 1/0):4 with lines lw 2 title "series"
 unset multiplot
