@@ -9,6 +9,7 @@ add_library(softpair_lib STATIC
   analysis/fit.cpp
   perf/bandwidth.cpp
   perf/bench.cpp
+  run/capsule_flow.cpp
   run/version.cpp
   scene/duct_flow.cpp
 )
@@ -22,6 +23,5 @@ add_executable(softpair cli/main.cpp cli/args.cpp)
 target_link_libraries(softpair PRIVATE softpair_lib softpair_validation)
 set_target_properties(softpair PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/membrane/CMakeLists.txt)
-  add_subdirectory(membrane)
-endif()
+add_subdirectory(membrane)
+target_link_libraries(softpair_lib PUBLIC softpair_membrane)

@@ -12,9 +12,8 @@ softpair_test(boundary_box_test boundary/box_test.cpp)
 softpair_test(coupling_kernels_test coupling/kernels_test.cpp)
 softpair_test(coupling_immersed_boundary_test coupling/immersed_boundary_test.cpp)
 softpair_test(perf_bandwidth_test perf/bandwidth_test.cpp)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/membrane/CMakeLists.txt)
-  add_subdirectory(membrane)
-endif()
+softpair_test(run_capsule_flow_test run/capsule_flow_test.cpp)
+add_subdirectory(membrane)
 
 # The quick validation ladder runs with the unit tests (make test); each rung
 # exits non-zero when a case misses its tolerance.

@@ -3,6 +3,9 @@
 add_library(softpair_validation STATIC
   rung.cpp
   fluid/fluid_rung.cpp
+  capsule_shear/capsule_shear_rung.cpp
 )
+# Checkers read the digitised reference data shipped under data/reference.
+target_compile_definitions(softpair_validation PRIVATE SOFTPAIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(softpair_validation PUBLIC ${CMAKE_SOURCE_DIR}/validation)
 target_link_libraries(softpair_validation PUBLIC softpair_lib)

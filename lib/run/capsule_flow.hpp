@@ -1,0 +1,71 @@
+#pragma once
+// Capsules in a lattice-Boltzmann flow: the IB-LB-FE time step of the paper
+// (§2.2). One step, in one direction (docs: shared design, "one time step"):
+//   1. membrane forces at X(t) (elasticity, bending, optional volume penalty,
+//      repulsion between different capsules),
+//   2. spread them into the fluid's force field (cleared first),
+//   3. collide and stream with Guo forcing,
+//   4. interpolate u(t+1) at X(t) — it includes Guo's half-force term of the
+//      force just spread, so the membrane does not lag a step —
+//   5. advect X(t+1) = X(t) + u Δt.
+// Failures stop the step with a message naming the capsule and the element or
+// vertex: an inverted/degenerate element, a non-finite force, a vertex moving
+// more than half a lattice spacing in one step.
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "coupling/immersed_boundary.hpp"
+#include "lattice/fluid.hpp"
+#include "membrane/capsule.hpp"
+#include "membrane/repulsion.hpp"
+
+namespace softpair::run {
+
+class SimulationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CapsuleFlowParams {
+  coupling::Kernel kernel = coupling::Kernel::ThreePoint;
+  // Repulsion between vertices of different capsules; strength <= 0 disables
+  // it only when there is one capsule (with two or more a positive K is required).
+  membrane::RepulsionParams repulsion{};
+  double max_vertex_step = 0.5;  // lattice spacings per step before the run is stopped
+};
+
+class CapsuleFlow {
+ public:
+  // The fluid must have a force field (FluidParams::force_field).
+  CapsuleFlow(std::unique_ptr<lattice::Fluid> fluid, std::vector<membrane::Capsule> capsules,
+              const CapsuleFlowParams& params);
+
+  void step();
+  void run(long steps) {
+    for (long s = 0; s < steps; ++s) step();
+  }
+
+  long time() const { return fluid_->time(); }
+  const lattice::Fluid& fluid() const { return *fluid_; }
+  lattice::Fluid& fluid() { return *fluid_; }
+  const std::vector<membrane::Capsule>& capsules() const { return capsules_; }
+  // Membrane energies of the last step's forces, per capsule.
+  const std::vector<membrane::CapsuleEnergies>& energies() const { return energies_; }
+  // Force spread beyond walls in the last step (should stay zero).
+  const coupling::Vec3& droppedForce() const { return dropped_; }
+
+ private:
+  std::unique_ptr<lattice::Fluid> fluid_;
+  std::vector<membrane::Capsule> capsules_;
+  CapsuleFlowParams params_;
+  coupling::ImmersedBoundary ib_;
+  std::vector<membrane::CapsuleEnergies> energies_;
+  coupling::Vec3 dropped_{0, 0, 0};
+  // scratch
+  std::vector<std::vector<membrane::Vec3>> forces_;
+  std::vector<coupling::Vec3> points_, pointForces_, velocities_;
+};
+
+}  // namespace softpair::run

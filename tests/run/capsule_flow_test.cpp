@@ -1,0 +1,83 @@
+// The coupled time step (lib/run/capsule_flow.hpp) on the simplest flows.
+#include "run/capsule_flow.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "membrane/mesh.hpp"
+
+using namespace softpair;
+
+namespace {
+
+std::unique_ptr<lattice::Fluid> periodicFluid(long n, const lattice::Vec3& u0) {
+  lattice::FluidParams fp;
+  fp.force_field = true;
+  auto f = lattice::Fluid::create(boundary::periodicBox(n, n, n), fp);
+  f->initialise([&](long, long, long, double& rho, lattice::Vec3& u) { rho = 1; u = u0; });
+  return f;
+}
+
+membrane::Capsule sphere(double a, const membrane::Vec3& c, double kappa_s) {
+  membrane::CapsuleParams p;
+  p.law = membrane::ElasticLaw::neoHookean(kappa_s);
+  p.kappa_b = 0.00287 * kappa_s * a * a;
+  return membrane::Capsule(membrane::icosphere(3, a, c), p);
+}
+
+TEST(CapsuleFlow, CapsuleAtRestInQuiescentFluidStaysPut) {
+  std::vector<membrane::Capsule> caps;
+  caps.push_back(sphere(5, {12.3, 11.7, 12.1}, 1e-3));
+  run::CapsuleFlow flow(periodicFluid(24, {0, 0, 0}), std::move(caps), {});
+  const auto before = flow.capsules()[0].positions();
+  flow.run(200);
+  double moved = 0;
+  for (std::size_t v = 0; v < before.size(); ++v)
+    moved = std::max(moved, (flow.capsules()[0].positions()[v] - before[v]).norm());
+  EXPECT_LT(moved, 1e-12);  // the rest shape carries no force: nothing may move
+  EXPECT_LT(std::fabs(flow.energies()[0].total()), 1e-14 * 1e-3 * 25);  // round-off of kappa_s a^2
+}
+
+TEST(CapsuleFlow, CapsuleInUniformFlowTranslatesWithoutDeforming) {
+  const lattice::Vec3 u0{0.01, -0.004, 0.002};
+  std::vector<membrane::Capsule> caps;
+  caps.push_back(sphere(5, {12.0, 12.0, 12.0}, 1e-3));
+  run::CapsuleFlow flow(periodicFluid(24, u0), std::move(caps), {});
+  const auto before = flow.capsules()[0].positions();
+  const long steps = 300;
+  flow.run(steps);
+  double err = 0;
+  for (std::size_t v = 0; v < before.size(); ++v) {
+    const membrane::Vec3 expected = before[v] + steps * membrane::Vec3(u0[0], u0[1], u0[2]);
+    err = std::max(err, (flow.capsules()[0].positions()[v] - expected).norm());
+  }
+  // Galilean invariance of the LB equilibrium holds to O(u^3): the capsule
+  // moves with the fluid to round-off over 3 lattice spacings of travel.
+  EXPECT_LT(err, 1e-9);
+  EXPECT_LT(flow.energies()[0].total(), 1e-20);
+}
+
+TEST(CapsuleFlow, RefusesAFluidWithoutForceField) {
+  std::vector<membrane::Capsule> caps;
+  caps.push_back(sphere(3, {6, 6, 6}, 1e-3));
+  EXPECT_THROW(run::CapsuleFlow(lattice::Fluid::create(boundary::periodicBox(12, 12, 12), lattice::FluidParams{}),
+                                std::move(caps), {}),
+               std::invalid_argument);
+}
+
+TEST(CapsuleFlow, StopsWhenAVertexMovesTooFar) {
+  std::vector<membrane::Capsule> caps;
+  caps.push_back(sphere(4, {10, 10, 10}, 1e-3));
+  run::CapsuleFlowParams p;
+  p.max_vertex_step = 0.005;  // the flow moves 0.01 per step
+  run::CapsuleFlow flow(periodicFluid(20, {0.01, 0, 0}), std::move(caps), p);
+  try {
+    flow.step();
+    FAIL() << "expected a SimulationFailure";
+  } catch (const run::SimulationFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("capsule 0: vertex"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
