@@ -22,5 +22,6 @@ set_tests_properties(validate_fluid_quick PROPERTIES TIMEOUT 900)
 
 # The CLI refuses bad input with a one-line message and exit status 2.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:softpair>)
+add_test(NAME validate_membrane COMMAND softpair validate membrane --json)
 add_test(NAME validate_capsule_shear_quick COMMAND softpair validate capsule-shear --quick --json)
 set_tests_properties(validate_capsule_shear_quick PROPERTIES TIMEOUT 1800)

@@ -62,12 +62,13 @@ std::string Report::toText() const {
   return o.str();
 }
 
-std::vector<std::string> rungNames() { return {"fluid", "capsule-shear"}; }
+std::vector<std::string> rungNames() { return {"fluid", "membrane", "capsule-shear"}; }
 
 Report runRung(const std::string& rung, bool quick) {
   const auto t0 = std::chrono::steady_clock::now();
   Report r;
   if (rung == "fluid") r = runFluidRung(quick);
+  else if (rung == "membrane") r = runMembraneRung(quick);
   else if (rung == "capsule-shear") r = runCapsuleShearRung(quick);
   else {
     std::string known;

@@ -25,11 +25,12 @@ struct Report {
   std::string toText() const;
 };
 
-// Runs a rung by name ("fluid", "capsule-shear"); throws std::invalid_argument for unknown rungs.
+// Runs a rung by name ("fluid", "membrane", "capsule-shear"); throws std::invalid_argument for unknown rungs.
 Report runRung(const std::string& rung, bool quick);
 std::vector<std::string> rungNames();
 
 Report runFluidRung(bool quick);
 Report runCapsuleShearRung(bool quick);
+Report runMembraneRung(bool quick);
 
 }  // namespace softpair::validation

@@ -28,7 +28,7 @@ commands:
              --precision fp64|fp32  --collision bgk|trt  --threads T
              --force uniform|field  --tau T  --repetitions R  --steps S  --json
   validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
-             rungs: fluid, capsule-shear
+             rungs: fluid, membrane, capsule-shear
   demo       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
   version    print the git commit and build

@@ -10,10 +10,10 @@
 #include <cstdio>
 #include <numbers>
 
-#include "test_support.hpp"
+#include "membrane/checks.hpp"
 
 using namespace softpair::membrane;
-using namespace softpair::membrane::testing;
+using namespace softpair::membrane::checks;
 
 namespace {
 

@@ -10,11 +10,11 @@
 #include <cstdio>
 #include <numbers>
 
-#include "test_support.hpp"
+#include "membrane/checks.hpp"
 
 using namespace softpair::membrane;
-using softpair::membrane::testing::affine;
-using softpair::membrane::testing::rotation;
+using softpair::membrane::checks::affine;
+using softpair::membrane::checks::rotation;
 
 namespace {
 
@@ -37,35 +37,9 @@ std::array<Vec3, 3> fdElement(const ElasticLaw& law, const ReferenceTriangle& r,
   return F;
 }
 
-// Element stretched by diag(l1, l2, 1): generalised forces ∂E/∂λ from the nodal forces,
-// ∂E/∂λ1 = Σ ∂E/∂x_n · ∂x_n/∂λ1 = -Σ F_n,x X_n,x (likewise for λ2).
-struct Tensions {
-  double T1, T2;  // per unit deformed length
-};
-Tensions stretchTensions(const ElasticLaw& law, double l1, double l2) {
-  const auto r = makeReference(X0, X1, X2);
-  const Vec3 s(l1, l2, 1.0);
-  const Vec3 x0 = X0.cwiseProduct(s), x1 = X1.cwiseProduct(s), x2 = X2.cwiseProduct(s);
-  const auto ef = elementForces(law, r, x0, x1, x2);
-  const std::array<Vec3, 3> X{X0, X1, X2};
-  double dEdl1 = 0, dEdl2 = 0;
-  for (int n = 0; n < 3; ++n) {
-    dEdl1 -= ef.force[n].x() * X[n].x();
-    dEdl2 -= ef.force[n].y() * X[n].y();
-  }
-  // T1 = (1/λ2) ∂w/∂λ1, T2 = (1/λ1) ∂w/∂λ2, w = E/A0.
-  return {dEdl1 / (r.area * l2), dEdl2 / (r.area * l1)};
-}
-
-// λ2 with T2(λ1, λ2) = 0 by bisection (T2 increases with λ2 for both laws).
-double lateralStretch(const ElasticLaw& law, double l1) {
-  double lo = 0.05, hi = 1.5;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (stretchTensions(law, l1, mid).T2 > 0) hi = mid; else lo = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+using checks::Tensions;
+Tensions stretchTensions(const ElasticLaw& law, double l1, double l2) { return checks::stretchTensions(law, X0, X1, X2, l1, l2); }
+double lateralStretch(const ElasticLaw& law, double l1) { return checks::lateralStretch(law, X0, X1, X2, l1); }
 
 }  // namespace
 

@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <random>
 
-#include "test_support.hpp"
+#include "membrane/checks.hpp"
 
 using namespace softpair::membrane;
-using namespace softpair::membrane::testing;
+using namespace softpair::membrane::checks;
 
 namespace {
 

@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the membrane tests: reproducible perturbations, central
+// Verification helpers shared by the membrane tests and the membrane rung of
+// the validation ladder: reproducible perturbations, central
 // finite differences of an energy, rigid motions.
 #include <algorithm>
 #include <cmath>
@@ -9,9 +10,10 @@
 
 #include <Eigen/Geometry>
 
+#include "membrane/elasticity.hpp"
 #include "membrane/mesh.hpp"
 
-namespace softpair::membrane::testing {
+namespace softpair::membrane::checks {
 
 // Every vertex displaced by a uniform random vector in [-amp, amp]^3 (fixed seed).
 inline std::vector<Vec3> perturbed(const std::vector<Vec3>& x, double amp, unsigned seed = 12345) {
@@ -77,4 +79,35 @@ inline Vec3 netTorque(const std::vector<Vec3>& x, const std::vector<Vec3>& F, co
   return s;
 }
 
-}  // namespace softpair::membrane::testing
+// Element (X0, X1, X2 in the xy plane) stretched by diag(l1, l2, 1): generalised forces ∂E/∂λ from the nodal forces,
+// ∂E/∂λ1 = Σ ∂E/∂x_n · ∂x_n/∂λ1 = -Σ F_n,x X_n,x (likewise for λ2).
+struct Tensions {
+  double T1, T2;  // per unit deformed length
+};
+inline Tensions stretchTensions(const ElasticLaw& law, const Vec3& X0, const Vec3& X1, const Vec3& X2, double l1,
+                                double l2) {
+  const auto r = makeReference(X0, X1, X2);
+  const Vec3 s(l1, l2, 1.0);
+  const Vec3 x0 = X0.cwiseProduct(s), x1 = X1.cwiseProduct(s), x2 = X2.cwiseProduct(s);
+  const auto ef = elementForces(law, r, x0, x1, x2);
+  const std::array<Vec3, 3> X{X0, X1, X2};
+  double dEdl1 = 0, dEdl2 = 0;
+  for (int n = 0; n < 3; ++n) {
+    dEdl1 -= ef.force[n].x() * X[n].x();
+    dEdl2 -= ef.force[n].y() * X[n].y();
+  }
+  // T1 = (1/λ2) ∂w/∂λ1, T2 = (1/λ1) ∂w/∂λ2, w = E/A0.
+  return {dEdl1 / (r.area * l2), dEdl2 / (r.area * l1)};
+}
+
+// λ2 with T2(λ1, λ2) = 0 by bisection (T2 increases with λ2 for both laws).
+inline double lateralStretch(const ElasticLaw& law, const Vec3& X0, const Vec3& X1, const Vec3& X2, double l1) {
+  double lo = 0.05, hi = 1.5;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (stretchTensions(law, X0, X1, X2, l1, mid).T2 > 0) hi = mid; else lo = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace softpair::membrane::checks
