@@ -9,6 +9,7 @@ add_library(softpair_lib STATIC
   analysis/fit.cpp
   perf/bandwidth.cpp
   perf/bench.cpp
+  perf/capsule_bench.cpp
   run/capsule_flow.cpp
   run/version.cpp
   scene/duct_flow.cpp

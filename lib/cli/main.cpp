@@ -12,6 +12,7 @@
 #include "cli/args.hpp"
 #include "lattice/fluid.hpp"
 #include "perf/bench.hpp"
+#include "perf/capsule_bench.hpp"
 #include "run/version.hpp"
 #include "rung.hpp"
 #include "scene/duct_flow.hpp"
@@ -27,6 +28,8 @@ commands:
              --nx N --ny N --nz N (or --size N)   periodic box, default 128^3
              --precision fp64|fp32  --collision bgk|trt  --threads T
              --force uniform|field  --tau T  --repetitions R  --steps S  --json
+             --capsules N [--faces F --a A]: cost of N capsules in a duct
+             (default the paper's pair box 560x160x80, a = 16, 5120 faces)
   validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
              rungs: fluid, membrane, capsule-shear
   demo       steady flow in a rectangular duct: profile (CSV) for a plot
@@ -44,7 +47,35 @@ lattice::FluidParams fluidOptions(cli::Args& a) {
   return p;
 }
 
+int capsuleBench(cli::Args& a, long capsules) {
+  perf::CapsuleBenchConfig cfg;
+  cfg.capsules = int(capsules);
+  cfg.box = boundary::ductBox(a.integer("nx", 560), a.integer("ny", 160), a.integer("nz", 80));
+  cfg.box.validate();
+  cfg.fluid = fluidOptions(a);
+  cfg.radius = a.number("a", 16);
+  const long faces = a.integer("faces", 5120);
+  int k = 0;
+  while (20L << (2 * k) < faces && k < 7) ++k;
+  if (20L << (2 * k) != faces) throw std::invalid_argument("--faces must be 20*4^k (1280, 5120, 20480, ...)");
+  cfg.subdivisions = k;
+  cfg.threads = int(a.integer("threads", 2));
+  cfg.steps = a.integer("steps", 20);
+  if (cfg.threads < 1 || cfg.steps < 1) throw std::invalid_argument("--threads and --steps must be >= 1");
+  const bool json = a.flag("json");
+  a.finish();
+  const auto r = perf::runCapsuleBench(cfg);
+  if (json) std::cout << r.toJson(cfg) << "\n";
+  else
+    std::printf("%d capsules of %ld faces in %ldx%ldx%ld: fluid %.2f ms/step, membrane %.2f, spread %.2f, "
+                "interpolate+advect %.2f -> capsules cost %.1f %% of the fluid step\n",
+                cfg.capsules, faces, cfg.box.nodes[0], cfg.box.nodes[1], cfg.box.nodes[2], r.fluid_ms, r.membrane_ms,
+                r.spread_ms, r.interpolate_ms, 100 * r.overhead_fraction);
+  return 0;
+}
+
 int bench(cli::Args& a) {
+  if (const long capsules = a.integer("capsules", 0); capsules > 0) return capsuleBench(a, capsules);
   perf::BenchConfig cfg;
   const long size = a.integer("size", 128);
   cfg.box = boundary::periodicBox(a.integer("nx", size), a.integer("ny", size), a.integer("nz", size));

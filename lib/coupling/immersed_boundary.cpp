@@ -1,5 +1,6 @@
 #include "coupling/immersed_boundary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,6 +23,7 @@ AxisStencil axisStencil(Kernel k, double position, long nodes, bool periodic) {
     } else if (i >= nodes) {
       beyond = 1;
     }
+    s.raw[s.count] = i;
     s.index[s.count] = idx;
     s.weight[s.count] = wgt;
     s.beyond_wall[s.count] = beyond;
@@ -43,10 +45,48 @@ static PointStencil stencilOf(const boundary::Box& box, Kernel k, const Vec3& x)
   return s;
 }
 
+NodeBox ImmersedBoundary::stencilBox(const std::vector<Vec3>& points) const {
+  NodeBox b;
+  if (points.empty()) return b;
+  const double R = supportRadius(kernel_);
+  for (int d = 0; d < 3; ++d) {
+    double mn = points[0][d], mx = points[0][d];
+    for (const auto& p : points) {
+      mn = std::min(mn, p[d]);
+      mx = std::max(mx, p[d]);
+    }
+    if (!std::isfinite(mn) || !std::isfinite(mx)) throw std::runtime_error("IB: a point position is not finite");
+    long lo = long(std::floor(mn - R)) + 1, hi = long(std::floor(mx + R));
+    if (box_.axes[d].kind == boundary::AxisKind::Walls) {
+      lo = std::max(lo, 0L);
+      hi = std::min(hi, box_.nodes[d] - 1);
+    }
+    b.lo[d] = lo;
+    b.size[d] = std::max(0L, hi - lo + 1);
+  }
+  return b;
+}
+
 void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points,
                                    std::vector<Vec3>& U) const {
   U.assign(points.size(), Vec3{0, 0, 0});
-  for (std::size_t p = 0; p < points.size(); ++p) {
+  if (points.empty()) return;
+  const NodeBox nb = stencilBox(points);
+  // Only the nodes of some stencil (a shell around the membrane, a fraction
+  // of the box) need a velocity.
+  needed_.assign(std::size_t(nb.size[0] * nb.size[1] * nb.size[2]), 0);
+  for (const auto& x : points) {
+    const PointStencil s = stencilOf(box_, kernel_, x);
+    for (int k = 0; k < s.a[2].count; ++k)
+      for (int j = 0; j < s.a[1].count; ++j)
+        for (int i = 0; i < s.a[0].count; ++i)
+          if (!s.a[0].beyond_wall[i] && !s.a[1].beyond_wall[j] && !s.a[2].beyond_wall[k])
+            needed_[nb.index(s.a[0].raw[i], s.a[1].raw[j], s.a[2].raw[k])] = 1;
+  }
+  fluid.velocityBox(nb.lo, nb.size, buffer_, &needed_);
+  const long np = long(points.size());
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
     const PointStencil s = stencilOf(box_, kernel_, points[p]);
     Vec3 u{0, 0, 0};
     for (int k = 0; k < s.a[2].count; ++k)
@@ -54,12 +94,12 @@ void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const std::vecto
         for (int i = 0; i < s.a[0].count; ++i) {
           const double wgt = s.a[0].weight[i] * s.a[1].weight[j] * s.a[2].weight[k];
           const int side[3] = {s.a[0].beyond_wall[i], s.a[1].beyond_wall[j], s.a[2].beyond_wall[k]};
-          Vec3 v;
           int wall_axis = -1;
           for (int d = 0; d < 3; ++d)
             if (side[d] != 0) wall_axis = d;
+          Vec3 v;
           if (wall_axis < 0) {
-            v = fluid.velocity(s.a[0].index[i], s.a[1].index[j], s.a[2].index[k]);
+            v = buffer_[nb.index(s.a[0].raw[i], s.a[1].raw[j], s.a[2].raw[k])];
           } else {
             const auto& ax = box_.axes[wall_axis];
             v = side[wall_axis] < 0 ? ax.low_wall_velocity : ax.high_wall_velocity;
@@ -70,23 +110,29 @@ void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const std::vecto
   }
 }
 
-Vec3 ImmersedBoundary::spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F) const {
+Vec3 ImmersedBoundary::spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F,
+                              NodeBox* written) const {
   if (points.size() != F.size()) throw std::invalid_argument("spread: points and forces differ in number");
   Vec3 dropped{0, 0, 0};
+  if (points.empty()) return dropped;
+  const NodeBox nb = stencilBox(points);
+  buffer_.assign(std::size_t(nb.size[0] * nb.size[1] * nb.size[2]), Vec3{0, 0, 0});
   for (std::size_t p = 0; p < points.size(); ++p) {
     const PointStencil s = stencilOf(box_, kernel_, points[p]);
     for (int k = 0; k < s.a[2].count; ++k)
       for (int j = 0; j < s.a[1].count; ++j)
         for (int i = 0; i < s.a[0].count; ++i) {
           const double wgt = s.a[0].weight[i] * s.a[1].weight[j] * s.a[2].weight[k];
-          const Vec3 f{F[p][0] * wgt, F[p][1] * wgt, F[p][2] * wgt};
           if (s.a[0].beyond_wall[i] || s.a[1].beyond_wall[j] || s.a[2].beyond_wall[k]) {
-            for (int d = 0; d < 3; ++d) dropped[d] += f[d];
+            for (int d = 0; d < 3; ++d) dropped[d] += F[p][d] * wgt;
             continue;
           }
-          fluid.addForce(s.a[0].index[i], s.a[1].index[j], s.a[2].index[k], f);
+          Vec3& b = buffer_[nb.index(s.a[0].raw[i], s.a[1].raw[j], s.a[2].raw[k])];
+          for (int d = 0; d < 3; ++d) b[d] += F[p][d] * wgt;
         }
   }
+  fluid.addForceBox(nb.lo, nb.size, buffer_);
+  if (written) *written = nb;
   return dropped;
 }
 

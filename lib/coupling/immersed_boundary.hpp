@@ -24,12 +24,21 @@ using Vec3 = std::array<double, 3>;
 // marks a node beyond a wall (side: low or high wall).
 struct AxisStencil {
   int count = 0;
-  long index[4];
+  long raw[4];    // unwrapped node index
+  long index[4];  // wrapped on periodic axes
   double weight[4];
   int beyond_wall[4];  // 0: fluid node; -1: beyond the low wall; +1: beyond the high wall
 };
 
 AxisStencil axisStencil(Kernel k, double position, long nodes, bool periodic);
+
+// An index box of lattice nodes (unwrapped on periodic axes).
+struct NodeBox {
+  std::array<long, 3> lo{0, 0, 0}, size{0, 0, 0};
+  std::size_t index(long i, long j, long k) const {
+    return std::size_t(((k - lo[2]) * size[1] + (j - lo[1])) * size[0] + (i - lo[0]));
+  }
+};
 
 class ImmersedBoundary {
  public:
@@ -37,16 +46,25 @@ class ImmersedBoundary {
   Kernel kernel() const { return kernel_; }
 
   // U[p] = sum over stencil nodes of u(node) * weight (the fluid's velocity
-  // includes the half-force term of the force field it holds).
+  // includes the half-force term of the force field it holds). The fluid
+  // velocity is fetched once for the box around all stencils, then summed
+  // per point in parallel (each point on its own: thread-count independent).
   void interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points, std::vector<Vec3>& U) const;
 
-  // Adds F[p] * weight to the fluid's force field at every stencil node, in a
-  // fixed order (deterministic). Returns the force dropped beyond walls.
-  Vec3 spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F) const;
+  // Adds F[p] * weight to the fluid's force field at every stencil node: the
+  // points are summed in order into a box buffer, which is then added to the
+  // field (deterministic). Returns the force dropped beyond walls.
+  // `written`, if given, receives the node box that was written.
+  Vec3 spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F,
+              NodeBox* written = nullptr) const;
 
  private:
+  NodeBox stencilBox(const std::vector<Vec3>& points) const;
+
   boundary::Box box_;
   Kernel kernel_;
+  mutable std::vector<Vec3> buffer_;  // box velocities / forces (scratch)
+  mutable std::vector<char> needed_;  // box nodes some stencil uses (scratch)
 };
 
 }  // namespace softpair::coupling

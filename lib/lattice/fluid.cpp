@@ -162,6 +162,74 @@ class FluidT final : public Fluid {
     return {(j[0] + 0.5 * f[0]) / rho, (j[1] + 0.5 * f[1]) / rho, (j[2] + 0.5 * f[2]) / rho};
   }
 
+  void velocityBox(const std::array<long, 3>& lo, const std::array<long, 3>& size, std::vector<Vec3>& out,
+                   const std::vector<char>* needed) const override {
+    checkBox(lo, size);
+    out.resize(std::size_t(size[0] * size[1] * size[2]));
+    if (needed && needed->size() != out.size()) throw std::invalid_argument("velocityBox: mask size mismatch");
+    const bool odd = time_ % 2 == 1;
+    const Vec3 body{double(body_[0]), double(body_[1]), double(body_[2])};
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < size[2]; ++k)
+      for (long j = 0; j < size[1]; ++j) {
+        const long y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
+        // Row of each population at the current time (after an even step it
+        // sits in the upstream neighbour's row, in the opposite slot).
+        long rb[Q];
+        for (int q = 0; q < Q; ++q)
+          rb[q] = (odd ? rowBase(y - c[q][1], z - c[q][2]) + opposite(q) * L : rowBase(y, z) + q * L);
+        const long frow = (z + 1) * fplane_ + (y + 1) * frow_;
+        const std::size_t row_out = std::size_t((k * size[1] + j) * size[0]);
+        for (long i = 0; i < size[0]; ++i) {
+          if (needed && !(*needed)[row_out + i]) continue;
+          const long x = wrap(lo[0] + i, 0);
+          double rho = 1, jx = 0, jy = 0, jz = 0;
+          for (int q = 0; q < Q; ++q) {
+            const long px = (odd ? x - c[q][0] : x) + L;
+            const double g = double(pops_.data[rb[q] + (px / L) * (Q * L) + px % L]);
+            rho += g;
+            jx += c[q][0] * g;
+            jy += c[q][1] * g;
+            jz += c[q][2] * g;
+          }
+          Vec3 F = body;
+          if (params_.force_field) {
+            const long px = x + L, f0 = frow + (px / L) * (3 * L) + px % L;
+            for (int a = 0; a < 3; ++a) F[a] += double(force_.data[f0 + a * L]);
+          }
+          out[row_out + i] = {(jx + 0.5 * F[0]) / rho, (jy + 0.5 * F[1]) / rho, (jz + 0.5 * F[2]) / rho};
+        }
+      }
+  }
+
+  void clearForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size) override {
+    if (!params_.force_field) throw std::logic_error("fluid has no force field");
+    checkBox(lo, size);
+    for (long k = 0; k < size[2]; ++k)
+      for (long j = 0; j < size[1]; ++j)
+        for (long i = 0; i < size[0]; ++i) {
+          const long x = wrap(lo[0] + i, 0), y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
+          for (int a = 0; a < 3; ++a) force_.data[forceSlot(a, x, y, z)] = S(0);
+        }
+  }
+
+  void addForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size,
+                   const std::vector<Vec3>& force) override {
+    if (!params_.force_field) throw std::logic_error("fluid has no force field");
+    checkBox(lo, size);
+    if (force.size() != std::size_t(size[0] * size[1] * size[2])) throw std::invalid_argument("addForceBox: size mismatch");
+    // Serial: on a periodic axis a box wider than the domain maps two box nodes
+    // onto one lattice node, and the order of those adds must not depend on threads.
+    for (long k = 0; k < size[2]; ++k)
+      for (long j = 0; j < size[1]; ++j)
+        for (long i = 0; i < size[0]; ++i) {
+          const Vec3& f = force[std::size_t((k * size[1] + j) * size[0] + i)];
+          if (f[0] == 0 && f[1] == 0 && f[2] == 0) continue;
+          const long x = wrap(lo[0] + i, 0), y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
+          for (int a = 0; a < 3; ++a) force_.data[forceSlot(a, x, y, z)] += S(f[a]);
+        }
+  }
+
   double totalMass() const override {
     std::vector<double> plane(nz_, 0.0);
 #pragma omp parallel for schedule(static)
@@ -210,6 +278,23 @@ class FluidT final : public Fluid {
   }
 
  private:
+  long wrap(long i, int axis) const {
+    if (box_.axes[axis].kind != AxisKind::Periodic) return i;
+    const long n = box_.nodes[axis];
+    if (i >= 0 && i < n) return i;  // the common case, no division
+    if (i < 0 && i >= -n) return i + n;
+    if (i >= n && i < 2 * n) return i - n;
+    return ((i % n) + n) % n;
+  }
+  void checkBox(const std::array<long, 3>& lo, const std::array<long, 3>& size) const {
+    for (int a = 0; a < 3; ++a) {
+      if (size[a] < 0) throw std::invalid_argument("node box with negative size");
+      if (box_.axes[a].kind == AxisKind::Walls && (lo[a] < 0 || lo[a] + size[a] > box_.nodes[a]))
+        throw std::invalid_argument(std::string("node box leaves the fluid across the walls of axis ") +
+                                    boundary::axisName(a));
+    }
+  }
+
   static std::size_t checkedSize(long n) {
     if (double(n) >= 4.0e9) throw std::invalid_argument("box too large: population array exceeds 2^32 elements");
     return std::size_t(n);

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "boundary/box.hpp"
 #include "lattice/collision.hpp"
@@ -63,6 +64,19 @@ class Fluid {
   // velocity includes Guo's half-force term, u = (sum f c + F/2)/rho.
   virtual double density(long x, long y, long z) const = 0;
   virtual Vec3 velocity(long x, long y, long z) const = 0;
+
+  // Velocities of the nodes of an index box [lo, lo + size) in one call
+  // (x fastest), for the immersed boundary; with `needed`, only where it is
+  // non-zero (others are left unset). Periodic axes wrap; the box must lie
+  // inside the fluid on wall axes.
+  virtual void velocityBox(const std::array<long, 3>& lo, const std::array<long, 3>& size, std::vector<Vec3>& out,
+                           const std::vector<char>* needed = nullptr) const = 0;
+  // Zeroes the force field on an index box (cheaper than clearForceField()
+  // when only the capsules' neighbourhoods were written).
+  virtual void clearForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size) = 0;
+  // Adds a force density given on an index box (same layout) to the field.
+  virtual void addForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size,
+                           const std::vector<Vec3>& force) = 0;
 
   // Sum of the density over all fluid nodes (deterministic order, in FP64).
   virtual double totalMass() const = 0;

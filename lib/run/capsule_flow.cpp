@@ -1,5 +1,6 @@
 #include "run/capsule_flow.hpp"
 
+#include <chrono>
 #include <cmath>
 
 namespace softpair::run {
@@ -13,20 +14,67 @@ CapsuleFlow::CapsuleFlow(std::unique_ptr<lattice::Fluid> fluid, std::vector<memb
   forces_.resize(capsules_.size());
 }
 
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+}  // namespace
+
+// Repulsion acts below the cut-off only: skip the neighbour search unless two
+// capsules' bounding boxes, grown by the cut-off, overlap (periodic images
+// included).
+bool CapsuleFlow::capsulesMayTouch() const {
+  const double dc = params_.repulsion.cutoff;
+  std::vector<membrane::Vec3> lo, hi;
+  for (const auto& cap : capsules_) {
+    membrane::Vec3 a = cap.positions()[0], b = a;
+    for (const auto& x : cap.positions()) {
+      a = a.cwiseMin(x);
+      b = b.cwiseMax(x);
+    }
+    lo.push_back(a);
+    hi.push_back(b);
+  }
+  for (std::size_t i = 0; i < capsules_.size(); ++i)
+    for (std::size_t j = i + 1; j < capsules_.size(); ++j) {
+      bool overlap = true;
+      for (int d = 0; d < 3 && overlap; ++d) {
+        const double P = params_.repulsion.period[d];
+        bool near = false;
+        for (int s = (P > 0 ? -1 : 0); s <= (P > 0 ? 1 : 0); ++s)
+          if (lo[i][d] - dc <= hi[j][d] + s * P && lo[j][d] + s * P <= hi[i][d] + dc) near = true;
+        if (P > 0 && (hi[i][d] - lo[i][d] + dc >= P || hi[j][d] - lo[j][d] + dc >= P)) near = true;
+        overlap = near;
+      }
+      if (overlap) return true;
+    }
+  return false;
+}
+
 void CapsuleFlow::step() {
-  // 1. membrane forces at X(t)
-  for (std::size_t c = 0; c < capsules_.size(); ++c) {
+  auto clock = std::chrono::steady_clock::now();
+  // 1. membrane forces at X(t), capsules in parallel (each on its own: the
+  // same bits for any thread count); the first failure in capsule order wins.
+  const long nc = long(capsules_.size());
+  std::vector<std::string> failure(capsules_.size());
+#pragma omp parallel for schedule(static, 1)
+  for (long c = 0; c < nc; ++c) {
     auto& f = forces_[c];
     f.assign(capsules_[c].numVertices(), membrane::Vec3::Zero());
     try {
       energies_[c] = capsules_[c].addForces(f);
     } catch (const membrane::ElementError& e) {
-      throw SimulationFailure("capsule " + std::to_string(c) + ": element " + std::to_string(e.element()) +
-                              " is " + (e.state() == membrane::ElementState::Inverted ? "inverted" : "degenerate") +
-                              " at step " + std::to_string(time()));
+      failure[c] = "capsule " + std::to_string(c) + ": element " + std::to_string(e.element()) + " is " +
+                   (e.state() == membrane::ElementState::Inverted ? "inverted" : "degenerate") + " at step " +
+                   std::to_string(time());
     }
   }
-  if (capsules_.size() > 1) {
+  for (const auto& msg : failure)
+    if (!msg.empty()) throw SimulationFailure(msg);
+  if (capsules_.size() > 1 && capsulesMayTouch()) {
     membrane::NodeSet nodes;
     for (std::size_t c = 0; c < capsules_.size(); ++c)
       for (const auto& x : capsules_[c].positions()) {
@@ -39,8 +87,14 @@ void CapsuleFlow::step() {
     for (std::size_t c = 0; c < capsules_.size(); ++c)
       for (auto& f : forces_[c]) f += fr[k++];
   }
-  // 2. spread
-  fluid_->clearForceField();
+  times_.membrane += secondsSince(clock);
+  // 2. spread: only the boxes written last step need clearing
+  if (!field_clean_) {
+    fluid_->clearForceField();
+    field_clean_ = true;
+  }
+  for (const auto& b : written_) fluid_->clearForceBox(b.lo, b.size);
+  written_.assign(capsules_.size(), coupling::NodeBox{});
   dropped_ = {0, 0, 0};
   for (std::size_t c = 0; c < capsules_.size(); ++c) {
     const auto& x = capsules_[c].positions();
@@ -54,11 +108,13 @@ void CapsuleFlow::step() {
       points_[v] = {x[v][0], x[v][1], x[v][2]};
       pointForces_[v] = {f[0], f[1], f[2]};
     }
-    const auto d = ib_.spread(*fluid_, points_, pointForces_);
+    const auto d = ib_.spread(*fluid_, points_, pointForces_, &written_[c]);
     for (int a = 0; a < 3; ++a) dropped_[a] += d[a];
   }
+  times_.spread += secondsSince(clock);
   // 3. collide and stream
   fluid_->step();
+  times_.fluid += secondsSince(clock);
   // 4.-5. interpolate at X(t), advect
   for (std::size_t c = 0; c < capsules_.size(); ++c) {
     auto& x = capsules_[c].positions();
@@ -75,6 +131,7 @@ void CapsuleFlow::step() {
       x[v] += membrane::Vec3(u[0], u[1], u[2]);
     }
   }
+  times_.interpolate += secondsSince(clock);
 }
 
 }  // namespace softpair::run

@@ -56,13 +56,25 @@ class CapsuleFlow {
   // Force spread beyond walls in the last step (should stay zero).
   const coupling::Vec3& droppedForce() const { return dropped_; }
 
+  // Wall-clock seconds spent in each phase since construction (for the
+  // benchmark's cost split; a few clock reads per step).
+  struct PhaseTimes {
+    double membrane = 0, spread = 0, fluid = 0, interpolate = 0;
+  };
+  const PhaseTimes& phaseTimes() const { return times_; }
+
  private:
+  bool capsulesMayTouch() const;
+
   std::unique_ptr<lattice::Fluid> fluid_;
   std::vector<membrane::Capsule> capsules_;
   CapsuleFlowParams params_;
   coupling::ImmersedBoundary ib_;
   std::vector<membrane::CapsuleEnergies> energies_;
   coupling::Vec3 dropped_{0, 0, 0};
+  PhaseTimes times_{};
+  std::vector<coupling::NodeBox> written_;  // force-field boxes of the last spread
+  bool field_clean_ = false;                // the whole field has been cleared once
   // scratch
   std::vector<std::vector<membrane::Vec3>> forces_;
   std::vector<coupling::Vec3> points_, pointForces_, velocities_;

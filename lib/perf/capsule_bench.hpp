@@ -1,0 +1,31 @@
+#pragma once
+// Cost of the capsules relative to the fluid (softpair bench --capsules N): the
+// coupled step timed phase by phase on a duct with N capsules.
+#include <string>
+
+#include "boundary/box.hpp"
+#include "lattice/fluid.hpp"
+
+namespace softpair::perf {
+
+struct CapsuleBenchConfig {
+  boundary::Box box = boundary::ductBox(560, 160, 80);  // the paper's pair box (§4.1, conventions.md)
+  lattice::FluidParams fluid;
+  int capsules = 2;
+  int subdivisions = 4;  // 5120 faces
+  double radius = 16;    // a in lattice spacings
+  int threads = 2;
+  long steps = 20;
+};
+
+struct CapsuleBenchResult {
+  long steps = 0;
+  int vertices = 0;
+  double fluid_ms = 0, membrane_ms = 0, spread_ms = 0, interpolate_ms = 0;  // per step
+  double overhead_fraction = 0;  // (membrane + spread + interpolate) / fluid
+  std::string toJson(const CapsuleBenchConfig& cfg) const;
+};
+
+CapsuleBenchResult runCapsuleBench(const CapsuleBenchConfig& cfg);
+
+}  // namespace softpair::perf
