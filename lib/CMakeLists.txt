@@ -7,6 +7,7 @@ add_library(softpair_lib STATIC
   coupling/kernels.cpp
   analysis/duct_flow.cpp
   analysis/fit.cpp
+  io/hdf5_series.cpp
   perf/bandwidth.cpp
   perf/bench.cpp
   perf/capsule_bench.cpp
@@ -18,6 +19,8 @@ target_include_directories(softpair_lib PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_compile_options(softpair_lib PUBLIC ${SOFTPAIR_FLAGS})
 target_compile_definitions(softpair_lib PRIVATE SOFTPAIR_GIT_COMMIT="${SOFTPAIR_GIT_COMMIT}")
 target_link_libraries(softpair_lib PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen GSL::gsl)
+target_include_directories(softpair_lib PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(softpair_lib PUBLIC ${HDF5_C_LIBRARIES})
 
 # The CLI: argument parsing only, everything else is in the library.
 add_executable(softpair cli/main.cpp cli/args.cpp)

@@ -1,0 +1,213 @@
+#include "io/hdf5_series.hpp"
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace softpair::io {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& what) { throw std::runtime_error("HDF5: " + what); }
+
+// HDF5 prints its own error stack by default; we report errors ourselves.
+struct QuietErrors {
+  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const QuietErrors quiet;
+
+hid_t groupFor(hid_t file, const std::string& path, bool create) {
+  if (H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0) return H5Gopen2(file, path.c_str(), H5P_DEFAULT);
+  if (!create) fail("no group " + path);
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t g = H5Gcreate2(file, path.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  H5Pclose(lcpl);
+  if (g < 0) fail("cannot create group " + path);
+  return g;
+}
+
+}  // namespace
+
+Hdf5File Hdf5File::create(const std::string& path, bool overwrite) {
+  if (!overwrite && std::filesystem::exists(path)) fail(path + " exists; refusing to overwrite an earlier run's output");
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) fail("cannot create " + path);
+  return Hdf5File(id, path);
+}
+
+Hdf5File Hdf5File::openReadOnly(const std::string& path) {
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) fail("cannot open " + path + " (missing or not an HDF5 file)");
+  return Hdf5File(id, path);
+}
+
+Hdf5File Hdf5File::openReadWrite(const std::string& path) {
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) fail("cannot open " + path + " for writing");
+  return Hdf5File(id, path);
+}
+
+Hdf5File::Hdf5File(Hdf5File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
+Hdf5File& Hdf5File::operator=(Hdf5File&& o) noexcept {
+  if (this != &o) {
+    if (id_ >= 0) H5Fclose(id_);
+    id_ = o.id_;
+    path_ = std::move(o.path_);
+    o.id_ = -1;
+  }
+  return *this;
+}
+Hdf5File::~Hdf5File() {
+  if (id_ >= 0) H5Fclose(id_);
+}
+
+void Hdf5File::flush() {
+  if (H5Fflush(id_, H5F_SCOPE_GLOBAL) < 0) fail("flush failed for " + path_);
+}
+
+void Hdf5File::setAttribute(const std::string& name, const std::string& value) {
+  if (H5Aexists(id_, name.c_str()) > 0) H5Adelete(id_, name.c_str());
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t st = attr < 0 ? -1 : H5Awrite(attr, type, value.empty() ? "" : value.data());
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  if (st < 0) fail("cannot write attribute " + name);
+}
+
+void Hdf5File::setAttribute(const std::string& name, double value) {
+  if (H5Aexists(id_, name.c_str()) > 0) H5Adelete(id_, name.c_str());
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(id_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t st = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  if (st < 0) fail("cannot write attribute " + name);
+}
+
+std::string Hdf5File::stringAttribute(const std::string& name) const {
+  hid_t attr = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
+  if (attr < 0) fail("no attribute " + name + " in " + path_);
+  hid_t type = H5Aget_type(attr);
+  std::string v(H5Tget_size(type), '\0');
+  const herr_t st = H5Aread(attr, type, v.data());
+  H5Tclose(type);
+  H5Aclose(attr);
+  if (st < 0) fail("cannot read attribute " + name);
+  while (!v.empty() && v.back() == '\0') v.pop_back();
+  return v;
+}
+
+double Hdf5File::numberAttribute(const std::string& name) const {
+  hid_t attr = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
+  if (attr < 0) fail("no attribute " + name + " in " + path_);
+  double v = 0;
+  const herr_t st = H5Aread(attr, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(attr);
+  if (st < 0) fail("cannot read attribute " + name);
+  return v;
+}
+
+SeriesWriter::SeriesWriter(Hdf5File& file, const std::string& name, const std::vector<std::string>& columns)
+    : file_(&file), group_("/series/" + name), columns_(columns) {
+  if (columns_.empty()) fail("series " + name + " needs at least one column");
+  hid_t g = groupFor(file.handle(), group_, true);
+  for (const auto& c : columns_) {
+    if (H5Lexists(g, c.c_str(), H5P_DEFAULT) > 0) {  // appending to an existing series (resume)
+      hid_t d = H5Dopen2(g, c.c_str(), H5P_DEFAULT);
+      hid_t sp = H5Dget_space(d);
+      hsize_t n = 0;
+      H5Sget_simple_extent_dims(sp, &n, nullptr);
+      H5Sclose(sp);
+      H5Dclose(d);
+      rows_ = long(n);
+      continue;
+    }
+    const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 1024;
+    hid_t space = H5Screate_simple(1, &zero, &unlimited);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 1, &chunk);
+    hid_t d = H5Dcreate2(g, c.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    if (d < 0) {
+      H5Gclose(g);
+      fail("cannot create dataset " + group_ + "/" + c);
+    }
+    H5Dclose(d);
+  }
+  H5Gclose(g);
+}
+
+void SeriesWriter::append(const std::vector<double>& row) {
+  if (row.size() != columns_.size())
+    fail("series " + group_ + ": row has " + std::to_string(row.size()) + " values, expected " +
+         std::to_string(columns_.size()));
+  hid_t g = groupFor(file_->handle(), group_, false);
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    hid_t d = H5Dopen2(g, columns_[c].c_str(), H5P_DEFAULT);
+    const hsize_t n = hsize_t(rows_) + 1, offset = hsize_t(rows_), one = 1;
+    H5Dset_extent(d, &n);
+    hid_t fs = H5Dget_space(d);
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, &offset, nullptr, &one, nullptr);
+    hid_t ms = H5Screate_simple(1, &one, nullptr);
+    const herr_t st = H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &row[c]);
+    H5Sclose(ms);
+    H5Sclose(fs);
+    H5Dclose(d);
+    if (st < 0) {
+      H5Gclose(g);
+      fail("cannot append to " + group_ + "/" + columns_[c]);
+    }
+  }
+  H5Gclose(g);
+  ++rows_;
+}
+
+std::map<std::string, std::vector<double>> readSeries(const Hdf5File& file, const std::string& name) {
+  const std::string path = "/series/" + name;
+  if (H5Lexists(file.handle(), "/series", H5P_DEFAULT) <= 0 || H5Lexists(file.handle(), path.c_str(), H5P_DEFAULT) <= 0)
+    fail("no series " + name + " in " + file.path());
+  hid_t g = H5Gopen2(file.handle(), path.c_str(), H5P_DEFAULT);
+  H5G_info_t info;
+  H5Gget_info(g, &info);
+  std::map<std::string, std::vector<double>> out;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char buf[256];
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+    hid_t d = H5Dopen2(g, buf, H5P_DEFAULT);
+    hid_t sp = H5Dget_space(d);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(sp, &n, nullptr);
+    std::vector<double> v(n);
+    if (n) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(sp);
+    H5Dclose(d);
+    out[buf] = std::move(v);
+  }
+  H5Gclose(g);
+  return out;
+}
+
+std::vector<std::string> seriesNames(const Hdf5File& file) {
+  std::vector<std::string> names;
+  if (H5Lexists(file.handle(), "/series", H5P_DEFAULT) <= 0) return names;
+  hid_t g = H5Gopen2(file.handle(), "/series", H5P_DEFAULT);
+  H5G_info_t info;
+  H5Gget_info(g, &info);
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char buf[256];
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+    names.push_back(buf);
+  }
+  H5Gclose(g);
+  return names;
+}
+
+}  // namespace softpair::io

@@ -1,0 +1,60 @@
+#pragma once
+// HDF5 output of time series (one file per run), readable by h5py, h5dump and
+// ParaView's HDF5 readers. Layout:
+//   /                  attributes: provenance (strings) — scene, commit, build...
+//   /series/<name>/    one group per series (e.g. "capsule0")
+//     <column>         1-D float64 dataset, chunked and unlimited, one value per row
+// Rows are appended as the run goes; flush() makes them durable (a crash
+// loses at most the rows since the last flush).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace softpair::io {
+
+class Hdf5File {
+ public:
+  // Creates a new file; refuses to overwrite an existing one (outputs of an
+  // earlier run are never clobbered), unless `overwrite`.
+  static Hdf5File create(const std::string& path, bool overwrite = false);
+  static Hdf5File openReadOnly(const std::string& path);
+  static Hdf5File openReadWrite(const std::string& path);
+  Hdf5File(Hdf5File&&) noexcept;
+  Hdf5File& operator=(Hdf5File&&) noexcept;
+  ~Hdf5File();
+
+  void setAttribute(const std::string& name, const std::string& value);  // on the root group
+  void setAttribute(const std::string& name, double value);
+  std::string stringAttribute(const std::string& name) const;
+  double numberAttribute(const std::string& name) const;
+  void flush();
+  long long handle() const { return id_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  Hdf5File(long long id, std::string path) : id_(id), path_(std::move(path)) {}
+  long long id_ = -1;
+  std::string path_;
+};
+
+// Appends rows of named columns to /series/<name>.
+class SeriesWriter {
+ public:
+  SeriesWriter(Hdf5File& file, const std::string& name, const std::vector<std::string>& columns);
+  void append(const std::vector<double>& row);  // one value per column, in order
+  long rows() const { return rows_; }
+  const std::vector<std::string>& columns() const { return columns_; }
+
+ private:
+  Hdf5File* file_;
+  std::string group_;
+  std::vector<std::string> columns_;
+  long rows_ = 0;
+};
+
+// All columns of /series/<name>.
+std::map<std::string, std::vector<double>> readSeries(const Hdf5File& file, const std::string& name);
+std::vector<std::string> seriesNames(const Hdf5File& file);
+
+}  // namespace softpair::io
