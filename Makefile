@@ -29,11 +29,18 @@ test: build
 # The full validation ladder (longer than CI).
 validate: build
 	$(BUILD)/softpair validate fluid --json > $(BUILD)/validate_fluid.json
+	$(BUILD)/softpair validate membrane --json > $(BUILD)/validate_membrane.json
+	$(BUILD)/softpair validate capsule-shear --json > $(BUILD)/validate_capsule_shear.json
 
+# The main job on a shipped scene: one capsule in shear (HDF5 + CSV + plot),
+# then the capsule-free duct profile.
 demo: build
-	$(BUILD)/softpair demo --out out/demo
+	rm -rf out/demo
+	$(BUILD)/softpair run data/scenes/demo_capsule_shear.toml --out out/demo
+	gnuplot -e "datafile='out/demo/capsule0.csv'; reffile='data/reference/capsule_shear/ramanujan_pozrikidis_1998_ca0.1.csv'; outfile='out/demo/deformation.png'; label='Ca = 0.1'" validation/capsule_shear/deformation.gp
+	$(BUILD)/softpair duct --out out/demo
 	gnuplot -e "datafile='out/demo/duct_profile.csv'; outfile='out/demo/duct_profile.png'" validation/fluid/duct_profile.gp
-	@echo "demo: out/demo/duct_profile.csv and out/demo/duct_profile.png"
+	@echo "demo: out/demo/series.h5, capsule0.csv, deformation.png, duct_profile.csv, duct_profile.png"
 
 bench: build
 	$(BUILD)/softpair bench --size 128 --precision fp64 --threads 2 --json

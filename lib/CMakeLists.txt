@@ -12,8 +12,10 @@ add_library(softpair_lib STATIC
   perf/bench.cpp
   perf/capsule_bench.cpp
   run/capsule_flow.cpp
+  run/scene_run.cpp
   run/version.cpp
   scene/duct_flow.cpp
+  scene/scene.cpp
 )
 target_include_directories(softpair_lib PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_compile_options(softpair_lib PUBLIC ${SOFTPAIR_FLAGS})

@@ -2,6 +2,8 @@
 // errors become one line on stderr and a non-zero exit.
 #include <omp.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +17,9 @@
 #include "perf/capsule_bench.hpp"
 #include "run/version.hpp"
 #include "rung.hpp"
+#include "run/scene_run.hpp"
 #include "scene/duct_flow.hpp"
+#include "scene/scene.hpp"
 
 namespace {
 
@@ -32,7 +36,9 @@ commands:
              (default the paper's pair box 560x160x80, a = 16, 5120 faces)
   validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
              rungs: fluid, membrane, capsule-shear
-  demo       steady flow in a rectangular duct: profile (CSV) for a plot
+  run        run a scene: run SCENE.toml [--out DIR] [--set section.key=value ...]
+  check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
+  duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
   version    print the git commit and build
 )";
@@ -115,6 +121,50 @@ int validate(cli::Args& a) {
   return rep.allPass() ? 0 : 1;
 }
 
+std::vector<std::string> overrides(cli::Args& a) {
+  std::vector<std::string> o;
+  while (auto v = a.value("set")) o.push_back(*v);
+  return o;
+}
+
+int check(cli::Args& a) {
+  const auto sets = overrides(a);
+  const auto files = a.positionals();
+  a.finish();
+  if (files.size() != 1) throw std::invalid_argument("check needs exactly one scene file");
+  const auto s = scene::loadScene(files[0], sets);
+  std::cout << scene::derive(s).describe(s);
+  return 0;
+}
+
+int runCommand(cli::Args& a) {
+  const auto sets = overrides(a);
+  const std::string out = a.text("out", "");
+  const auto files = a.positionals();
+  a.finish();
+  if (files.size() != 1) throw std::invalid_argument("run needs exactly one scene file");
+  const auto s = scene::loadScene(files[0], sets);
+  const auto d = scene::derive(s);
+  const std::string dir = out.empty() ? "out/" + std::filesystem::path(files[0]).stem().string() : out;
+  std::cerr << d.describe(s);
+  const bool tty = isatty(2);
+  double last = -1;
+  const auto r = run::runScene(s, d, dir, [&](double f, double t, double mlups) {
+    if (tty) std::fprintf(stderr, "\r%5.1f %%  t = %.3f  %.0f MLUPS   ", 100 * f, t, mlups);
+    else if (f - last >= 0.1 || f >= 1) {
+      std::fprintf(stderr, "progress %5.1f %%  t = %.3f  %.0f MLUPS\n", 100 * f, t, mlups);
+      last = f;
+    }
+  });
+  if (tty) std::fprintf(stderr, "\n");
+  if (!r.failure.empty()) {
+    std::cerr << "softpair: run stopped: " << r.failure << " (recorded in " << dir << "/series.h5)\n";
+    return 3;
+  }
+  std::printf("done: %ld steps in %.1f s (%.0f MLUPS) -> %s/series.h5\n", r.steps, r.wall_seconds, r.mlups, dir.c_str());
+  return 0;
+}
+
 int demo(cli::Args& a) {
   scene::DuctFlowConfig cfg;
   const std::filesystem::path out = a.text("out", "out/demo");
@@ -159,7 +209,9 @@ int main(int argc, char** argv) {
     cli::Args args(argc, argv, 2);
     if (cmd == "bench") return bench(args);
     if (cmd == "validate") return validate(args);
-    if (cmd == "demo") return demo(args);
+    if (cmd == "duct" || cmd == "demo") return demo(args);
+    if (cmd == "run") return runCommand(args);
+    if (cmd == "check") return check(args);
     if (cmd == "version") {
       args.finish();
       std::cout << "softpair " << run::gitCommit() << " (" << run::buildDescription() << ")\n";

@@ -8,7 +8,8 @@ namespace softpair::run {
 CapsuleFlow::CapsuleFlow(std::unique_ptr<lattice::Fluid> fluid, std::vector<membrane::Capsule> capsules,
                          const CapsuleFlowParams& params)
     : fluid_(std::move(fluid)), capsules_(std::move(capsules)), params_(params), ib_(fluid_->box(), params.kernel) {
-  if (!fluid_->params().force_field) throw std::invalid_argument("capsule flow needs a fluid with a force field");
+  if (!capsules_.empty() && !fluid_->params().force_field)
+    throw std::invalid_argument("capsule flow needs a fluid with a force field");
   if (capsules_.size() > 1) params_.repulsion.validate();
   energies_.resize(capsules_.size());
   forces_.resize(capsules_.size());
@@ -89,7 +90,7 @@ void CapsuleFlow::step() {
   }
   times_.membrane += secondsSince(clock);
   // 2. spread: only the boxes written last step need clearing
-  if (!field_clean_) {
+  if (!field_clean_ && !capsules_.empty()) {
     fluid_->clearForceField();
     field_clean_ = true;
   }

@@ -1,0 +1,154 @@
+#include "run/scene_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "analysis/duct_flow.hpp"
+#include "io/hdf5_series.hpp"
+#include "membrane/mesh.hpp"
+#include "membrane/volume.hpp"
+#include "run/capsule_flow.hpp"
+#include "run/version.hpp"
+
+namespace softpair::run {
+
+namespace {
+
+boundary::Box buildBox(const scene::Scene& s, const scene::Derived& d) {
+  boundary::Box b = boundary::periodicBox(d.nodes[0], d.nodes[1], d.nodes[2]);
+  if (s.kind == scene::Kind::Shear) {
+    b.axes[2].kind = boundary::AxisKind::Walls;
+    b.axes[2].low_wall_velocity = {-d.wall_speed, 0, 0};
+    b.axes[2].high_wall_velocity = {d.wall_speed, 0, 0};
+  } else {
+    b.axes[1].kind = boundary::AxisKind::Walls;
+    b.axes[2].kind = boundary::AxisKind::Walls;
+  }
+  return b;
+}
+
+const std::vector<std::string> kColumns = {"step", "time", "x", "y", "z", "D", "inclination_deg",
+                                           "area_rel", "volume_rel", "E_elastic", "E_bending"};
+
+}  // namespace
+
+RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::string& out_dir,
+                    const std::function<void(double, double, double)>& progress) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  const std::string h5path = (fs::path(out_dir) / "series.h5").string();
+  auto file = io::Hdf5File::create(h5path);  // refuses an existing run's output
+  file.setAttribute("scene", s.source);
+  file.setAttribute("scene_name", s.name);
+  file.setAttribute("derived", d.describe(s));
+  file.setAttribute("git_commit", gitCommit());
+  file.setAttribute("build", buildDescription());
+  file.setAttribute("threads", double(maxThreads()));
+  file.setAttribute("a", s.a);
+  file.setAttribute("time_unit_steps", d.time_unit_steps);
+  file.setAttribute("time_unit", std::string(s.kind == scene::Kind::Shear ? "strain gamma_dot t" : "advection times t U_max/a"));
+
+  const boundary::Box box = buildBox(s, d);
+  auto fp = s.fluid;
+  fp.force_field = !s.capsules.empty();
+  if (s.kind == scene::Kind::Duct) fp.body_force = {d.body_force, 0, 0};
+  auto fluid = lattice::Fluid::create(box, fp);
+  const double cz = 0.5 * (d.nodes[2] - 1), cy = 0.5 * (d.nodes[1] - 1);
+  if (s.kind == scene::Kind::Shear) {
+    fluid->initialise([&](long, long, long z, double& rho, lattice::Vec3& u) {
+      rho = 1;
+      u = {d.gamma_dot * (z - cz), 0, 0};
+    });
+  } else {
+    const double h = 0.5 * d.nodes[2], w = 0.5 * d.nodes[1];
+    const double bs = std::min(h, w), bl = std::max(h, w);
+    fluid->initialise([&](long, long y, long z, double& rho, lattice::Vec3& u) {
+      rho = 1;
+      const double sz = z - cz, sy = y - cy;  // start from the steady duct flow
+      const double ux = h <= w ? analysis::rectangularDuctVelocity(sz, sy, bs, bl, d.body_force, d.nu)
+                               : analysis::rectangularDuctVelocity(sy, sz, bs, bl, d.body_force, d.nu);
+      u = {ux, 0, 0};
+    });
+  }
+  std::vector<membrane::Capsule> caps;
+  for (std::size_t k = 0; k < s.capsules.size(); ++k) {
+    const auto& c = s.capsules[k];
+    membrane::CapsuleParams cp;
+    cp.law = c.law == membrane::LawKind::NeoHookean ? membrane::ElasticLaw::neoHookean(d.kappa_s[k])
+                                                    : membrane::ElasticLaw::skalak(d.kappa_s[k], c.kappa_alpha * d.kappa_s[k]);
+    cp.kappa_b = d.kappa_b[k];
+    int level = 0;
+    while (20 * (1 << (2 * level)) < c.faces) ++level;
+    const membrane::Vec3 centre(0.5 * (d.nodes[0] - 1) + c.position[0] * s.a, cy + c.position[1] * s.a,
+                                cz + c.position[2] * s.a);
+    caps.emplace_back(membrane::icosphere(level, s.a, centre), cp);
+  }
+  CapsuleFlowParams params;
+  params.kernel = s.kernel;
+  if (caps.size() > 1) {
+    double kb = 0, ks = 0;
+    for (std::size_t k = 0; k < caps.size(); ++k) { kb = std::max(kb, d.kappa_b[k]); ks = std::max(ks, d.kappa_s[k]); }
+    params.repulsion = membrane::defaultRepulsion(kb, ks);
+    for (int a = 0; a < 3; ++a)
+      params.repulsion.period[a] = box.axes[a].kind == boundary::AxisKind::Periodic ? double(d.nodes[a]) : 0.0;
+  }
+  CapsuleFlow flow(std::move(fluid), std::move(caps), params);
+
+  std::vector<io::SeriesWriter> writers;
+  std::vector<std::ofstream> csv;
+  for (std::size_t k = 0; k < s.capsules.size(); ++k) {
+    writers.emplace_back(file, "capsule" + std::to_string(k), kColumns);
+    csv.emplace_back(fs::path(out_dir) / ("capsule" + std::to_string(k) + ".csv"));
+    csv.back() << "# " << s.name << ", commit " << gitCommit() << "; positions in units of a from the box centre\n# ";
+    for (std::size_t i = 0; i < kColumns.size(); ++i) csv.back() << (i ? "," : "") << kColumns[i];
+    csv.back() << "\n";
+    csv.back().precision(10);
+  }
+  const membrane::Vec3 flowDir(1, 0, 0), gradDir(0, 0, 1);
+  auto record = [&] {
+    for (std::size_t k = 0; k < flow.capsules().size(); ++k) {
+      const auto& cap = flow.capsules()[k];
+      const auto m = membrane::volumeMoments(cap.positions(), cap.restMesh().faces);
+      const auto td = membrane::taylorDeformation(m, flowDir, gradDir);
+      const auto E = cap.energies();
+      const double area = membrane::surfaceArea(cap.positions(), cap.restMesh().faces);
+      const std::vector<double> row = {double(flow.time()), flow.time() / d.time_unit_steps,
+                                       (m.centroid[0] - 0.5 * (d.nodes[0] - 1)) / s.a, (m.centroid[1] - cy) / s.a,
+                                       (m.centroid[2] - cz) / s.a, td.D, td.inclination * 180 / 3.141592653589793,
+                                       area / cap.restArea(), m.volume / cap.restVolume(), E.elastic, E.bending};
+      writers[k].append(row);
+      for (std::size_t i = 0; i < row.size(); ++i) csv[k] << (i ? "," : "") << row[i];
+      csv[k] << "\n";
+    }
+  };
+  RunSummary r;
+  const auto t0 = std::chrono::steady_clock::now();
+  record();
+  try {
+    while (flow.time() < d.total_steps) {
+      const long n = std::min(d.output_steps, d.total_steps - flow.time());
+      flow.run(n);
+      record();
+      file.flush();
+      for (auto& c : csv) c.flush();
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (progress)
+        progress(double(flow.time()) / d.total_steps, flow.time() / d.time_unit_steps,
+                 double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * flow.time() / el / 1e6);
+    }
+  } catch (const SimulationFailure& e) {
+    r.failure = e.what();
+    file.setAttribute("failure", r.failure);
+  }
+  r.steps = flow.time();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.mlups = double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * r.steps / r.wall_seconds / 1e6;
+  file.setAttribute("wall_seconds", r.wall_seconds);
+  file.setAttribute("steps_done", double(r.steps));
+  return r;
+}
+
+}  // namespace softpair::run

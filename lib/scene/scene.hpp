@@ -1,0 +1,69 @@
+#pragma once
+// Scene files (TOML, read with toml11): the physics in dimensionless groups
+// plus one resolution choice, and the lattice values derived from them. Every
+// key is checked: an unknown key, a wrong type or a value out of range is an
+// error naming the key (std::invalid_argument). See examples/ for the format.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "boundary/box.hpp"
+#include "coupling/kernels.hpp"
+#include "lattice/fluid.hpp"
+#include "membrane/elasticity.hpp"
+
+namespace softpair::scene {
+
+enum class Kind { Shear, Duct };
+
+struct CapsuleSpec {
+  membrane::LawKind law = membrane::LawKind::Skalak;
+  double softness = 0;          // Ca (shear, paper eq. 6) or La (duct, eq. 7)
+  double kappa_alpha = 2;       // reduced dilation modulus (Skalak only)
+  double kappa_b = 0;           // reduced bending modulus kb/(ks a^2)
+  int faces = 1280;             // 20 * 4^k
+  std::array<double, 3> position{0, 0, 0};  // centre, in units of a, from the box centre
+};
+
+struct Scene {
+  std::string name;
+  Kind kind = Kind::Shear;
+  double reynolds = 0;                 // Re_p (shear, eq. 4) or Re_c (duct, eq. 5)
+  std::string reference_length = "h";  // duct: Re_c = U_max l / nu with l = "h" or "w"
+  std::array<double, 3> box{10, 10, 10};  // edge lengths in units of a (duct: L, 2w, 2h)
+  double a = 8;                        // capsule radius in lattice spacings
+  lattice::FluidParams fluid{};        // tau, collision, precision
+  coupling::Kernel kernel = coupling::Kernel::ThreePoint;
+  std::vector<CapsuleSpec> capsules;
+  double run_length = 1;    // strain gamma_dot t (shear) or advection times t/t_ad (duct)
+  double output_every = 0.1;  // in the same unit
+  std::string source;       // the scene text as read, for provenance
+};
+
+// Parses scene text; `overrides` are "section.key=value" or
+// "capsule.N.key=value" (value in TOML syntax) applied before checking.
+Scene parseScene(const std::string& text, const std::string& name, const std::vector<std::string>& overrides = {});
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Lattice values and indicators derived from a scene.
+struct Derived {
+  std::array<long, 3> nodes{0, 0, 0};
+  double nu = 0;
+  double gamma_dot = 0, wall_speed = 0;  // shear
+  double body_force = 0, u_max = 0;      // duct (u_max also for shear: the wall speed)
+  double mach = 0;
+  double time_unit_steps = 0;  // lattice steps per unit of scene time (1/gamma_dot or t_ad)
+  long total_steps = 0, output_steps = 0;
+  std::vector<double> kappa_s, kappa_b;  // per capsule, lattice units
+  std::vector<double> mesh_edge;         // mean edge length per capsule, lattice spacings
+  double memory_bytes = 0;
+  std::vector<std::string> warnings;
+  boundary::Box box() const;
+  std::string describe(const Scene& s) const;  // multi-line, for `softpair check`
+};
+
+// Throws std::invalid_argument naming the key and the limit for a scene the
+// method cannot do (documented thresholds in the README).
+Derived derive(const Scene& s);
+
+}  // namespace softpair::scene

@@ -1,0 +1,137 @@
+// Scene files (lib/scene/scene.hpp): every key is checked and every refusal
+// names the key.
+#include "scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace softpair::scene;
+
+namespace {
+
+const std::string kShear = R"(
+[scene]
+kind = "shear"
+[flow]
+Re_p = 0.1
+[box]
+size = [10.0, 10.0, 10.0]
+[numerics]
+a = 6
+[[capsule]]
+law = "neo-hookean"
+Ca = 0.05
+position = [0.0, 0.0, 0.0]
+[[capsule]]
+law = "skalak"
+Ca = 0.05
+kappa_alpha = 2.0
+kappa_b = 0.00287
+faces = 5120
+position = [3.0, 0.0, 1.0]
+[run]
+strain = 2.0
+)";
+
+const std::string kDuct = R"(
+[scene]
+kind = "duct"
+[flow]
+Re_c = 10
+reference_length = "h"
+[box]
+size = [35.0, 10.0, 5.0]
+[numerics]
+a = 4
+[[capsule]]
+La = 10
+position = [0.0, 0.0, 1.0]
+[run]
+advection_times = 5
+)";
+
+// Parsing (with overrides) and deriving must fail with a message containing `key`.
+void expectRefusal(const std::string& text, const std::vector<std::string>& sets, const std::string& key) {
+  try {
+    derive(parseScene(text, "test.toml", sets));
+    FAIL() << "accepted, expected an error naming " << key;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << "message: " << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "not one line: " << e.what();
+  }
+}
+
+TEST(Scene, ParsesTheShearExample) {
+  const Scene s = parseScene(kShear, "shear.toml");
+  EXPECT_EQ(s.kind, Kind::Shear);
+  ASSERT_EQ(s.capsules.size(), 2u);
+  EXPECT_EQ(s.capsules[1].faces, 5120);
+  const Derived d = derive(s);
+  EXPECT_EQ(d.nodes[0], 60);
+  EXPECT_NEAR(d.gamma_dot, 0.1 * (1.0 / 6) / 36, 1e-15);        // eq. (4)
+  EXPECT_NEAR(d.kappa_s[0], (1.0 / 6) * d.gamma_dot * 6 / 0.05, 1e-15);  // eq. (6)
+  EXPECT_NEAR(d.kappa_b[1], 0.00287 * d.kappa_s[1] * 36, 1e-15);
+  EXPECT_EQ(d.total_steps, std::lround(2.0 / d.gamma_dot));
+}
+
+TEST(Scene, ParsesTheDuctExample) {
+  const Derived d = derive(parseScene(kDuct, "duct.toml"));
+  EXPECT_EQ(d.nodes[2], 20);
+  EXPECT_NEAR(d.u_max, 10 * (1.0 / 6) / 10, 1e-15);  // Re_c U_max h / nu with h = 10 nodes
+  EXPECT_NEAR(d.kappa_s[0], 10 * (1.0 / 36) / 4, 1e-15);  // eq. (7)
+  EXPECT_GT(d.body_force, 0);
+}
+
+TEST(Scene, OverridesApplyBeforeChecks) {
+  const Scene s = parseScene(kShear, "shear.toml", {"flow.Re_p=0.3", "capsule.1.Ca=0.1", "run.strain=5"});
+  EXPECT_EQ(s.reynolds, 0.3);
+  EXPECT_EQ(s.capsules[1].softness, 0.1);
+  EXPECT_EQ(s.run_length, 5);
+}
+
+TEST(Scene, RefusesUnknownKeys) {
+  expectRefusal(kShear, {"flow.Re_c=10"}, "flow.Re_c");
+  expectRefusal(kShear, {"numerics.omega=1.0"}, "numerics.omega");
+  expectRefusal(kShear, {"capsule.0.La=10"}, "capsule.0.La");
+  expectRefusal(kShear + "\n[extra]\nx = 1\n", {}, "extra");
+}
+
+TEST(Scene, RefusesWrongTypes) {
+  expectRefusal(kShear, {"flow.Re_p=\"fast\""}, "flow.Re_p");
+  expectRefusal(kShear, {"box.size=[1.0, 2.0]"}, "box.size");
+  expectRefusal(kShear, {"numerics.precision=64"}, "numerics.precision");
+  expectRefusal(kShear, {"capsule.0.position=3"}, "capsule.0.position");
+}
+
+TEST(Scene, RefusesOutOfRangeValues) {
+  expectRefusal(kShear, {"flow.Re_p=-1"}, "flow.Re_p");
+  expectRefusal(kShear, {"numerics.tau=0.5"}, "numerics.tau");
+  expectRefusal(kShear, {"numerics.tau=0.505"}, "numerics.tau");  // unstable: tau - 1/2 < 0.01
+  expectRefusal(kShear, {"capsule.0.Ca=0"}, "capsule.0.Ca");
+  expectRefusal(kShear, {"capsule.1.faces=1000"}, "capsule.1.faces");
+  expectRefusal(kShear, {"numerics.kernel=\"5pt\""}, "numerics.kernel");
+  expectRefusal(kShear, {"run.strain=0"}, "run.strain");
+  expectRefusal(kShear, {"capsule.0.kappa_alpha=2.0"}, "capsule.0.kappa_alpha");  // not for neo-Hookean
+}
+
+TEST(Scene, RefusesMissingKeys) {
+  std::string t = kShear;
+  t.replace(t.find("Re_p = 0.1"), 10, "");
+  expectRefusal(t, {}, "flow.Re_p");
+}
+
+TEST(Scene, RefusesWhatTheMethodCannotDo) {
+  expectRefusal(kShear, {"flow.Re_p=60"}, "flow.Re_p");                 // Ma > 0.3
+  expectRefusal(kShear, {"capsule.1.position=[1.0, 0.0, 0.5]"}, "capsule.1.position");  // overlaps capsule 0
+  expectRefusal(kShear, {"capsule.0.position=[0.0, 0.0, 3.9]"}, "capsule.0.position");  // into the wall
+  expectRefusal(kShear, {"capsule.1.faces=80"}, "capsule.1.faces");     // mesh far coarser than the lattice
+  expectRefusal(kDuct, {"capsule.0.position=[0.0, 0.0, 1.7]"}, "capsule.0.position");
+  expectRefusal(kShear, {"box.size=[2.5, 10.0, 10.0]"}, "box.size");   // capsule meets its periodic image
+}
+
+TEST(Scene, SyntaxErrorIsOneLine) {
+  expectRefusal("[scene\nkind = 1", {}, "syntax");
+}
+
+}  // namespace
