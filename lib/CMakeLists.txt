@@ -7,6 +7,7 @@ add_library(softpair_lib STATIC
   coupling/kernels.cpp
   analysis/duct_flow.cpp
   analysis/fit.cpp
+  io/checkpoint.cpp
   io/hdf5_series.cpp
   perf/bandwidth.cpp
   perf/bench.cpp

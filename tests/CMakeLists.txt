@@ -27,3 +27,6 @@ add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
 add_test(NAME validate_membrane COMMAND softpair validate membrane --json)
 add_test(NAME validate_capsule_shear_quick COMMAND softpair validate capsule-shear --quick --json)
 set_tests_properties(validate_capsule_shear_quick PROPERTIES TIMEOUT 1800)
+# Checkpoint/restart bit-identity, SIGTERM, corrupt checkpoints (issue 4).
+add_test(NAME run_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume.sh $<TARGET_FILE:softpair>)
+set_tests_properties(run_resume PROPERTIES TIMEOUT 600)

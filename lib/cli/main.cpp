@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,7 @@ commands:
   validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
              rungs: fluid, membrane, capsule-shear
   run        run a scene: run SCENE.toml [--out DIR] [--set section.key=value ...]
+             or continue one: run --resume DIR (SIGINT/SIGTERM checkpoint and stop, exit 4)
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
@@ -137,19 +139,36 @@ int check(cli::Args& a) {
   return 0;
 }
 
+extern "C" void onStopSignal(int) { run::requestStop(); }
+
 int runCommand(cli::Args& a) {
-  const auto sets = overrides(a);
+  run::RunOptions opt;
+  opt.overrides = overrides(a);
   const std::string out = a.text("out", "");
+  const auto resume = a.value("resume");
   const auto files = a.positionals();
   a.finish();
-  if (files.size() != 1) throw std::invalid_argument("run needs exactly one scene file");
-  const auto s = scene::loadScene(files[0], sets);
+  std::string dir;
+  scene::Scene s;
+  if (resume) {
+    if (!files.empty() || !opt.overrides.empty() || !out.empty())
+      throw std::invalid_argument("--resume DIR takes the scene and overrides stored in DIR; give nothing else");
+    dir = *resume;
+    opt.resume = true;
+    opt.overrides = run::readOverrides(dir);
+    s = scene::loadScene(run::sceneCopyPath(dir), opt.overrides);
+  } else {
+    if (files.size() != 1) throw std::invalid_argument("run needs exactly one scene file (or --resume DIR)");
+    s = scene::loadScene(files[0], opt.overrides);
+    dir = out.empty() ? "out/" + std::filesystem::path(files[0]).stem().string() : out;
+  }
   const auto d = scene::derive(s);
-  const std::string dir = out.empty() ? "out/" + std::filesystem::path(files[0]).stem().string() : out;
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
   std::cerr << d.describe(s);
   const bool tty = isatty(2);
   double last = -1;
-  const auto r = run::runScene(s, d, dir, [&](double f, double t, double mlups) {
+  const auto r = run::runScene(s, d, dir, opt, [&](double f, double t, double mlups) {
     if (tty) std::fprintf(stderr, "\r%5.1f %%  t = %.3f  %.0f MLUPS   ", 100 * f, t, mlups);
     else if (f - last >= 0.1 || f >= 1) {
       std::fprintf(stderr, "progress %5.1f %%  t = %.3f  %.0f MLUPS\n", 100 * f, t, mlups);
@@ -160,6 +179,11 @@ int runCommand(cli::Args& a) {
   if (!r.failure.empty()) {
     std::cerr << "softpair: run stopped: " << r.failure << " (recorded in " << dir << "/series.h5)\n";
     return 3;
+  }
+  if (r.interrupted) {
+    std::cerr << "softpair: interrupted at step " << r.steps << "; checkpoint written, continue with: softpair run --resume "
+              << dir << "\n";
+    return 4;
   }
   std::printf("done: %ld steps in %.1f s (%.0f MLUPS) -> %s/series.h5\n", r.steps, r.wall_seconds, r.mlups, dir.c_str());
   return 0;

@@ -170,6 +170,23 @@ void SeriesWriter::append(const std::vector<double>& row) {
   ++rows_;
 }
 
+void SeriesWriter::truncate(long rows) {
+  if (rows < 0 || rows > rows_) fail("series " + group_ + ": cannot truncate to " + std::to_string(rows) + " rows");
+  hid_t g = groupFor(file_->handle(), group_, false);
+  for (const auto& c : columns_) {
+    hid_t d = H5Dopen2(g, c.c_str(), H5P_DEFAULT);
+    const hsize_t n = hsize_t(rows);
+    const herr_t st = H5Dset_extent(d, &n);
+    H5Dclose(d);
+    if (st < 0) {
+      H5Gclose(g);
+      fail("cannot truncate " + group_ + "/" + c);
+    }
+  }
+  H5Gclose(g);
+  rows_ = rows;
+}
+
 std::map<std::string, std::vector<double>> readSeries(const Hdf5File& file, const std::string& name) {
   const std::string path = "/series/" + name;
   if (H5Lexists(file.handle(), "/series", H5P_DEFAULT) <= 0 || H5Lexists(file.handle(), path.c_str(), H5P_DEFAULT) <= 0)

@@ -43,6 +43,7 @@ class SeriesWriter {
  public:
   SeriesWriter(Hdf5File& file, const std::string& name, const std::vector<std::string>& columns);
   void append(const std::vector<double>& row);  // one value per column, in order
+  void truncate(long rows);                     // drop rows past `rows` (resume from a checkpoint)
   long rows() const { return rows_; }
   const std::vector<std::string>& columns() const { return columns_; }
 

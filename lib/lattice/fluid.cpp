@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <istream>
+#include <ostream>
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
@@ -271,6 +273,21 @@ class FluidT final : public Fluid {
   void addForce(long x, long y, long z, const Vec3& f) override {
     if (!params_.force_field) throw std::logic_error("fluid has no force field");
     for (int a = 0; a < 3; ++a) force_.data[forceSlot(a, x, y, z)] += S(f[a]);
+  }
+
+  std::size_t stateBytes() const override { return sizeof(S) * std::size_t(plane_ * (nz_ + 2)); }
+  void writeState(std::ostream& out) const override {
+    const std::int64_t t = time_;
+    out.write(reinterpret_cast<const char*>(&t), sizeof t);
+    out.write(reinterpret_cast<const char*>(pops_.data), std::streamsize(stateBytes()));
+    if (!out) throw std::runtime_error("cannot write the fluid state");
+  }
+  void readState(std::istream& in) override {
+    std::int64_t t = 0;
+    in.read(reinterpret_cast<char*>(&t), sizeof t);
+    in.read(reinterpret_cast<char*>(pops_.data), std::streamsize(stateBytes()));
+    if (!in || t < 0) throw std::runtime_error("fluid state is truncated or does not match this box and precision");
+    time_ = t;
   }
 
   double bytesPerUpdate() const override {

@@ -9,6 +9,7 @@
 // the storage precision, on populations shifted by their weights.
 #include <array>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -87,6 +88,13 @@ class Fluid {
   // Per-node force density (only with params.force_field): set, add, clear.
   virtual void clearForceField() = 0;
   virtual void addForce(long x, long y, long z, const Vec3& f) = 0;
+
+  // The complete state (populations incl. halo, time) as raw bytes, for
+  // checkpoints: restoring it continues the run bit for bit. The force field
+  // is not part of it (the coupled step rebuilds it before use).
+  virtual void writeState(std::ostream& out) const = 0;
+  virtual void readState(std::istream& in) = 0;  // throws on a size mismatch or short read
+  virtual std::size_t stateBytes() const = 0;
 
   // Bytes the fused step moves per fluid-node update: populations read and
   // written once each, plus the force field if present.

@@ -24,6 +24,20 @@ double secondsSince(std::chrono::steady_clock::time_point& t) {
 }
 }  // namespace
 
+std::vector<std::vector<membrane::Vec3>> CapsuleFlow::positions() const {
+  std::vector<std::vector<membrane::Vec3>> x;
+  for (const auto& c : capsules_) x.push_back(c.positions());
+  return x;
+}
+
+void CapsuleFlow::setPositions(const std::vector<std::vector<membrane::Vec3>>& x) {
+  if (x.size() != capsules_.size()) throw std::invalid_argument("setPositions: capsule count mismatch");
+  for (std::size_t c = 0; c < x.size(); ++c) {
+    if (x[c].size() != capsules_[c].positions().size()) throw std::invalid_argument("setPositions: mesh size mismatch");
+    capsules_[c].positions() = x[c];
+  }
+}
+
 // Repulsion acts below the cut-off only: skip the neighbour search unless two
 // capsules' bounding boxes, grown by the cut-off, overlap (periodic images
 // included).

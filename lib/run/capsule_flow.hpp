@@ -51,6 +51,9 @@ class CapsuleFlow {
   const lattice::Fluid& fluid() const { return *fluid_; }
   lattice::Fluid& fluid() { return *fluid_; }
   const std::vector<membrane::Capsule>& capsules() const { return capsules_; }
+  // Vertex positions of every capsule, to save or restore a checkpoint.
+  std::vector<std::vector<membrane::Vec3>> positions() const;
+  void setPositions(const std::vector<std::vector<membrane::Vec3>>& x);
   // Membrane energies of the last step's forces, per capsule.
   const std::vector<membrane::CapsuleEnergies>& energies() const { return energies_; }
   // Force spread beyond walls in the last step (should stay zero).

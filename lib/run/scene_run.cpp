@@ -1,12 +1,14 @@
 #include "run/scene_run.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 
 #include "analysis/duct_flow.hpp"
+#include "io/checkpoint.hpp"
 #include "io/hdf5_series.hpp"
 #include "membrane/mesh.hpp"
 #include "membrane/volume.hpp"
@@ -33,24 +35,39 @@ boundary::Box buildBox(const scene::Scene& s, const scene::Derived& d) {
 const std::vector<std::string> kColumns = {"step", "time", "x", "y", "z", "D", "inclination_deg",
                                            "area_rel", "volume_rel", "E_elastic", "E_bending"};
 
+volatile std::sig_atomic_t g_stop = 0;
+
 }  // namespace
 
-RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::string& out_dir,
-                    const std::function<void(double, double, double)>& progress) {
-  namespace fs = std::filesystem;
-  fs::create_directories(out_dir);
-  const std::string h5path = (fs::path(out_dir) / "series.h5").string();
-  auto file = io::Hdf5File::create(h5path);  // refuses an existing run's output
-  file.setAttribute("scene", s.source);
-  file.setAttribute("scene_name", s.name);
-  file.setAttribute("derived", d.describe(s));
-  file.setAttribute("git_commit", gitCommit());
-  file.setAttribute("build", buildDescription());
-  file.setAttribute("threads", double(maxThreads()));
-  file.setAttribute("a", s.a);
-  file.setAttribute("time_unit_steps", d.time_unit_steps);
-  file.setAttribute("time_unit", std::string(s.kind == scene::Kind::Shear ? "strain gamma_dot t" : "advection times t U_max/a"));
+void requestStop() { g_stop = 1; }
 
+std::string sceneCopyPath(const std::string& out_dir) { return (std::filesystem::path(out_dir) / "scene.toml").string(); }
+std::string overridesPath(const std::string& out_dir) { return (std::filesystem::path(out_dir) / "overrides.txt").string(); }
+std::string checkpointPath(const std::string& out_dir) { return (std::filesystem::path(out_dir) / "checkpoint.bin").string(); }
+
+std::vector<std::string> readOverrides(const std::string& out_dir) {
+  std::ifstream in(overridesPath(out_dir));
+  if (!in) throw std::runtime_error("no " + overridesPath(out_dir) + ": not a run directory");
+  std::vector<std::string> o;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) o.push_back(line);
+  return o;
+}
+
+RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::string& out_dir,
+                    const RunOptions& options, const std::function<void(double, double, double)>& progress) {
+  namespace fs = std::filesystem;
+  std::string joined = s.source;
+  for (const auto& o : options.overrides) joined += "\n--set " + o;
+  const std::uint64_t scene_hash = io::fnv1a(joined);
+  const std::string h5path = (fs::path(out_dir) / "series.h5").string();
+  if (!options.resume) {
+    if (fs::exists(h5path)) throw std::runtime_error(h5path + " exists; refusing to overwrite an earlier run (use --resume or another --out)");
+    fs::create_directories(out_dir);
+    std::ofstream(sceneCopyPath(out_dir)) << s.source;
+    std::ofstream ov(overridesPath(out_dir));
+    for (const auto& o : options.overrides) ov << o << "\n";
+  }
   const boundary::Box box = buildBox(s, d);
   auto fp = s.fluid;
   fp.force_field = !s.capsules.empty();
@@ -97,16 +114,53 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   }
   CapsuleFlow flow(std::move(fluid), std::move(caps), params);
 
+  io::CheckpointInfo restored;
+  if (options.resume) {  // validated before any output is touched
+    auto x = flow.positions();
+    restored = io::readCheckpoint(checkpointPath(out_dir), scene_hash, flow.fluid(), x);
+    flow.setPositions(x);
+  }
+  auto file = options.resume ? io::Hdf5File::openReadWrite(h5path) : io::Hdf5File::create(h5path);
+  file.setAttribute("scene", s.source);
+  file.setAttribute("scene_name", s.name);
+  file.setAttribute("derived", d.describe(s));
+  file.setAttribute("git_commit", gitCommit());
+  file.setAttribute("build", buildDescription());
+  file.setAttribute("threads", double(maxThreads()));
+  file.setAttribute("a", s.a);
+  file.setAttribute("time_unit_steps", d.time_unit_steps);
+  file.setAttribute("time_unit", std::string(s.kind == scene::Kind::Shear ? "strain gamma_dot t" : "advection times t U_max/a"));
+
   std::vector<io::SeriesWriter> writers;
   std::vector<std::ofstream> csv;
+  std::vector<std::string> csv_paths;
   for (std::size_t k = 0; k < s.capsules.size(); ++k) {
     writers.emplace_back(file, "capsule" + std::to_string(k), kColumns);
-    csv.emplace_back(fs::path(out_dir) / ("capsule" + std::to_string(k) + ".csv"));
-    csv.back() << "# " << s.name << ", commit " << gitCommit() << "; positions in units of a from the box centre\n# ";
-    for (std::size_t i = 0; i < kColumns.size(); ++i) csv.back() << (i ? "," : "") << kColumns[i];
-    csv.back() << "\n";
-    csv.back().precision(10);
+    csv_paths.push_back((fs::path(out_dir) / ("capsule" + std::to_string(k) + ".csv")).string());
+    if (options.resume) {
+      // Rows written after the checkpoint are recomputed: drop them.
+      writers.back().truncate(restored.series_rows.at(k));
+      fs::resize_file(csv_paths.back(), std::uintmax_t(restored.csv_bytes.at(k)));
+      csv.emplace_back(csv_paths.back(), std::ios::app);
+    } else {
+      csv.emplace_back(csv_paths.back());
+      csv.back() << "# " << s.name << ", commit " << gitCommit() << "; positions in units of a from the box centre\n# ";
+      for (std::size_t i = 0; i < kColumns.size(); ++i) csv.back() << (i ? "," : "") << kColumns[i];
+      csv.back() << "\n";
+    }
+    csv.back().precision(17);
   }
+  auto checkpoint = [&] {
+    io::CheckpointInfo info;
+    info.scene_hash = scene_hash;
+    for (std::size_t k = 0; k < writers.size(); ++k) {
+      csv[k].flush();
+      info.series_rows.push_back(writers[k].rows());
+      info.csv_bytes.push_back(std::int64_t(fs::file_size(csv_paths[k])));
+    }
+    file.flush();
+    io::writeCheckpoint(checkpointPath(out_dir), info, flow.fluid(), flow.positions());
+  };
   const membrane::Vec3 flowDir(1, 0, 0), gradDir(0, 0, 1);
   auto record = [&] {
     for (std::size_t k = 0; k < flow.capsules().size(); ++k) {
@@ -126,26 +180,38 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   };
   RunSummary r;
   const auto t0 = std::chrono::steady_clock::now();
-  record();
+  const long start = flow.time();
+  if (!options.resume) {
+    record();
+    checkpoint();
+  }
+  long outputs = 0;
   try {
     while (flow.time() < d.total_steps) {
-      const long n = std::min(d.output_steps, d.total_steps - flow.time());
-      flow.run(n);
+      const long n = std::min(d.output_steps - flow.time() % d.output_steps, d.total_steps - flow.time());
+      for (long k = 0; k < n && !g_stop; ++k) flow.step();
+      if (g_stop) {  // SIGINT/SIGTERM: keep what was computed, resumable
+        r.interrupted = true;
+        break;
+      }
       record();
       file.flush();
       for (auto& c : csv) c.flush();
+      if (++outputs % options.checkpoint_every == 0 || flow.time() >= d.total_steps) checkpoint();
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (progress)
         progress(double(flow.time()) / d.total_steps, flow.time() / d.time_unit_steps,
-                 double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * flow.time() / el / 1e6);
+                 double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * (flow.time() - start) / el / 1e6);
     }
+    if (r.interrupted) checkpoint();
   } catch (const SimulationFailure& e) {
+    // The last good checkpoint stays; the reason goes into the output.
     r.failure = e.what();
     file.setAttribute("failure", r.failure);
   }
   r.steps = flow.time();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.mlups = double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * r.steps / r.wall_seconds / 1e6;
+  r.mlups = double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * (r.steps - start) / r.wall_seconds / 1e6;
   file.setAttribute("wall_seconds", r.wall_seconds);
   file.setAttribute("steps_done", double(r.steps));
   return r;

@@ -3,9 +3,13 @@
 // derived values, steps the coupled system and writes the outputs:
 //   OUT/series.h5       provenance attributes + /series/capsule<k> time series
 //   OUT/capsule<k>.csv  the same series as text (for gnuplot)
-// A run directory that already holds a series.h5 is refused (never clobbered).
+//   OUT/scene.toml, OUT/overrides.txt, OUT/checkpoint.bin   (for --resume)
+// A run directory that already holds a series.h5 is refused (never clobbered);
+// a resumed run truncates the series to the checkpoint and goes on, so the
+// result is bit-identical to an uninterrupted run.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "scene/scene.hpp"
 
@@ -14,11 +18,29 @@ namespace softpair::run {
 struct RunSummary {
   long steps = 0;
   double wall_seconds = 0, mlups = 0;
-  std::string failure;  // empty when the run completed
+  std::string failure;       // empty unless the run was stopped by a failure
+  bool interrupted = false;  // stopped by requestStop(): a checkpoint was written, resumable
 };
+
+struct RunOptions {
+  std::vector<std::string> overrides;  // the --set list the scene was parsed with
+  bool resume = false;                 // continue from OUT/checkpoint.bin
+  int checkpoint_every = 10;           // outputs between checkpoints (and one at the end)
+};
+
+// The files a run directory holds besides the outputs: the scene as given
+// and its overrides (what --resume re-reads), and the last checkpoint.
+std::string sceneCopyPath(const std::string& out_dir);
+std::string overridesPath(const std::string& out_dir);
+std::string checkpointPath(const std::string& out_dir);
+std::vector<std::string> readOverrides(const std::string& out_dir);
+
+// Asks a running runScene to write a checkpoint and return at the next step
+// (async-signal-safe: for SIGINT/SIGTERM handlers).
+void requestStop();
 
 // `progress(fraction, scene_time, mlups)` is called at every output.
 RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::string& out_dir,
-                    const std::function<void(double, double, double)>& progress = {});
+                    const RunOptions& options = {}, const std::function<void(double, double, double)>& progress = {});
 
 }  // namespace softpair::run

@@ -1,0 +1,112 @@
+#include "io/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace softpair::io {
+
+namespace {
+constexpr char kMagic[16] = "SOFTPAIR-CKPT-1";
+
+template <class T>
+void put(std::string& b, const T& v) {
+  b.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+T get(const std::string& b, std::size_t& at, const std::string& path) {
+  if (at + sizeof(T) > b.size()) throw std::runtime_error("checkpoint " + path + " is truncated");
+  T v;
+  std::memcpy(&v, b.data() + at, sizeof v);
+  at += sizeof v;
+  return v;
+}
+}  // namespace
+
+std::uint64_t fnv1a(const std::string& data, std::uint64_t h) {
+  for (unsigned char ch : data) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const lattice::Fluid& fluid,
+                     const std::vector<std::vector<membrane::Vec3>>& positions) {
+  std::string b(kMagic, sizeof kMagic);
+  put(b, info.scene_hash);
+  put(b, std::uint64_t(positions.size()));
+  for (std::size_t c = 0; c < positions.size(); ++c) {
+    put(b, std::uint64_t(positions[c].size()));
+    put(b, std::int64_t(c < info.series_rows.size() ? info.series_rows[c] : 0));
+    put(b, std::int64_t(c < info.csv_bytes.size() ? info.csv_bytes[c] : 0));
+    for (const auto& x : positions[c]) b.append(reinterpret_cast<const char*>(x.data()), 3 * sizeof(double));
+  }
+  put(b, std::uint64_t(fluid.stateBytes()));
+  std::ostringstream fs;
+  fluid.writeState(fs);
+  b += fs.str();
+  put(b, fnv1a(b));
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot create checkpoint " + tmp);
+  std::size_t done = 0;
+  while (done < b.size()) {
+    const ssize_t w = ::write(fd, b.data() + done, b.size() - done);
+    if (w <= 0) {
+      ::close(fd);
+      throw std::runtime_error("cannot write checkpoint " + tmp);
+    }
+    done += std::size_t(w);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("cannot sync checkpoint " + tmp);
+  std::filesystem::rename(tmp, path);  // atomic on POSIX: the old checkpoint stays until this point
+}
+
+CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_scene_hash, lattice::Fluid& fluid,
+                              std::vector<std::vector<membrane::Vec3>>& positions) {
+  std::string b;
+  {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw std::runtime_error("no checkpoint " + path);
+    char buf[1 << 16];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) b.append(buf, n);
+    std::fclose(f);
+  }
+  if (b.size() < sizeof kMagic + 8 || std::memcmp(b.data(), kMagic, sizeof kMagic) != 0)
+    throw std::runtime_error("checkpoint " + path + " is not a SoftPair checkpoint (bad magic)");
+  std::uint64_t stored;
+  std::memcpy(&stored, b.data() + b.size() - 8, 8);
+  if (fnv1a(b.substr(0, b.size() - 8)) != stored)
+    throw std::runtime_error("checkpoint " + path + " is corrupt (checksum mismatch)");
+  std::size_t at = sizeof kMagic;
+  CheckpointInfo info;
+  info.scene_hash = get<std::uint64_t>(b, at, path);
+  if (info.scene_hash != expected_scene_hash)
+    throw std::runtime_error("checkpoint " + path + " belongs to a different scene (or different --set overrides)");
+  const auto ncaps = get<std::uint64_t>(b, at, path);
+  if (ncaps != positions.size())
+    throw std::runtime_error("checkpoint " + path + " has " + std::to_string(ncaps) + " capsules, the scene " +
+                             std::to_string(positions.size()));
+  for (auto& p : positions) {
+    const auto nv = get<std::uint64_t>(b, at, path);
+    if (nv != p.size()) throw std::runtime_error("checkpoint " + path + ": capsule mesh size does not match the scene");
+    info.series_rows.push_back(get<std::int64_t>(b, at, path));
+    info.csv_bytes.push_back(get<std::int64_t>(b, at, path));
+    for (auto& x : p)
+      for (int d = 0; d < 3; ++d) x[d] = get<double>(b, at, path);
+  }
+  const auto state = get<std::uint64_t>(b, at, path);
+  if (state != fluid.stateBytes())
+    throw std::runtime_error("checkpoint " + path + ": fluid state size does not match the scene (box or precision)");
+  std::istringstream in(b.substr(at, b.size() - 8 - at));
+  fluid.readState(in);
+  return info;
+}
+
+}  // namespace softpair::io
