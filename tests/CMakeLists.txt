@@ -30,3 +30,5 @@ set_tests_properties(validate_capsule_shear_quick PROPERTIES TIMEOUT 1800)
 # Checkpoint/restart bit-identity, SIGTERM, corrupt checkpoints (issue 4).
 add_test(NAME run_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 600)
+add_test(NAME scene_shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/shipped_scenes.sh $<TARGET_FILE:softpair>
+         ${CMAKE_SOURCE_DIR}/data/scenes)
