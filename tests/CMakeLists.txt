@@ -32,3 +32,4 @@ add_test(NAME run_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume.sh $<TAR
 set_tests_properties(run_resume PROPERTIES TIMEOUT 600)
 add_test(NAME scene_shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/shipped_scenes.sh $<TARGET_FILE:softpair>
          ${CMAKE_SOURCE_DIR}/data/scenes)
+add_test(NAME run_failure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/failure.sh $<TARGET_FILE:softpair>)

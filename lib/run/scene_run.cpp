@@ -186,6 +186,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     checkpoint();
   }
   long outputs = 0;
+  const double fluid_nodes = double(d.nodes[0]) * d.nodes[1] * d.nodes[2];
   try {
     while (flow.time() < d.total_steps) {
       const long n = std::min(d.output_steps - flow.time() % d.output_steps, d.total_steps - flow.time());
@@ -194,6 +195,12 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
         r.interrupted = true;
         break;
       }
+      // The fluid blowing up shows in its mass first (one pass, every output).
+      const double mass = flow.fluid().totalMass();
+      if (!std::isfinite(mass) || std::fabs(mass / fluid_nodes - 1) > 0.5)
+        throw SimulationFailure("the fluid became unstable (total mass " + std::to_string(mass / fluid_nodes) +
+                                " per node) at step " + std::to_string(flow.time()) +
+                                ": lower the Mach number or raise tau");
       record();
       file.flush();
       for (auto& c : csv) c.flush();
