@@ -9,6 +9,7 @@ add_library(softpair_lib STATIC
   analysis/fit.cpp
   io/checkpoint.cpp
   io/hdf5_series.cpp
+  io/snapshots.cpp
   perf/bandwidth.cpp
   perf/bench.cpp
   perf/capsule_bench.cpp

@@ -10,6 +10,7 @@
 #include "analysis/duct_flow.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_series.hpp"
+#include "io/snapshots.hpp"
 #include "membrane/mesh.hpp"
 #include "membrane/volume.hpp"
 #include "run/capsule_flow.hpp"
@@ -150,6 +151,16 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     }
     csv.back().precision(17);
   }
+  std::unique_ptr<io::SnapshotWriter> snapshots;
+  if (d.snapshot_outputs > 0) {
+    std::vector<std::vector<membrane::Face>> faces;
+    for (const auto& c : flow.capsules()) faces.push_back(c.restMesh().faces);
+    snapshots = std::make_unique<io::SnapshotWriter>(out_dir, d.nodes, faces, options.resume);
+  }
+  auto snapshot = [&] {
+    if (snapshots && (flow.time() % (d.snapshot_outputs * d.output_steps) == 0 || flow.time() >= d.total_steps))
+      snapshots->write(flow.time(), flow.time() / d.time_unit_steps, flow.fluid(), flow.positions());
+  };
   auto checkpoint = [&] {
     io::CheckpointInfo info;
     info.scene_hash = scene_hash;
@@ -183,6 +194,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   const long start = flow.time();
   if (!options.resume) {
     record();
+    snapshot();
     checkpoint();
   }
   long outputs = 0;
@@ -202,6 +214,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
                                 " per node) at step " + std::to_string(flow.time()) +
                                 ": lower the Mach number or raise tau");
       record();
+      snapshot();
       file.flush();
       for (auto& c : csv) c.flush();
       if (++outputs % options.checkpoint_every == 0 || flow.time() >= d.total_steps) checkpoint();

@@ -37,6 +37,7 @@ struct Scene {
   std::vector<CapsuleSpec> capsules;
   double run_length = 1;    // strain gamma_dot t (shear) or advection times t/t_ad (duct)
   double output_every = 0.1;  // in the same unit
+  double snapshot_every = 0;  // field + mesh snapshots (fields.h5, fields.xmf); 0 = none
   std::string source;       // the scene text as read, for provenance
 };
 
@@ -54,6 +55,7 @@ struct Derived {
   double mach = 0;
   double time_unit_steps = 0;  // lattice steps per unit of scene time (1/gamma_dot or t_ad)
   long total_steps = 0, output_steps = 0;
+  long snapshot_outputs = 0;  // a snapshot every this many outputs (0 = none)
   std::vector<double> kappa_s, kappa_b;  // per capsule, lattice units
   std::vector<double> mesh_edge;         // mean edge length per capsule, lattice spacings
   double memory_bytes = 0;
