@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
-DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools
+DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py
 
 .PHONY: all deps build test validate demo bench clean
 

@@ -33,3 +33,5 @@ set_tests_properties(run_resume PROPERTIES TIMEOUT 600)
 add_test(NAME scene_shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/shipped_scenes.sh $<TARGET_FILE:softpair>
          ${CMAKE_SOURCE_DIR}/data/scenes)
 add_test(NAME run_failure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/failure.sh $<TARGET_FILE:softpair>)
+add_test(NAME io_xdmf_demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/xdmf_demo.sh $<TARGET_FILE:softpair>
+         ${CMAKE_SOURCE_DIR}/data/scenes/demo_capsule_shear.toml)

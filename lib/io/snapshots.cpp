@@ -44,6 +44,41 @@ SnapshotWriter::SnapshotWriter(const std::string& dir, const std::array<long, 3>
                  {hsize_t(capsule_faces[c].size()), 3}, flat.data());
   }
   vertices_.assign(capsule_faces.size(), 0);
+  for (std::size_t c = 0; c < capsule_faces.size(); ++c) vertices_[c] = 0;
+  if (resume && H5Lexists(file_.handle(), "/snapshots", H5P_DEFAULT) > 0) {
+    // Snapshots already on disk (the XDMF lists them again); their vertex
+    // counts equal the rest mesh's.
+    hid_t g = H5Gopen2(file_.handle(), "/snapshots", H5P_DEFAULT);
+    H5G_info_t info;
+    H5Gget_info(g, &info);
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      char buf[128];
+      H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+      const std::string name = buf;
+      if (name.rfind("step_", 0) != 0) continue;
+      double t = 0;
+      hid_t d = H5Dopen2(g, (name + "/time").c_str(), H5P_DEFAULT);
+      if (d >= 0) {
+        H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &t);
+        H5Dclose(d);
+      }
+      steps_.push_back(std::stol(name.substr(5)));
+      times_.push_back(t);
+    }
+    H5Gclose(g);
+  }
+}
+
+void SnapshotWriter::forgetAfter(long step) {
+  std::vector<long> s;
+  std::vector<double> t;
+  for (std::size_t k = 0; k < steps_.size(); ++k)
+    if (steps_[k] <= step) {
+      s.push_back(steps_[k]);
+      t.push_back(times_[k]);
+    }
+  steps_ = s;
+  times_ = t;
 }
 
 void SnapshotWriter::write(long step, double time, const lattice::Fluid& fluid,
@@ -64,6 +99,7 @@ void SnapshotWriter::write(long step, double time, const lattice::Fluid& fluid,
                {hsize_t(nz), hsize_t(ny), hsize_t(nx)}, rho.data());
   writeDataset(file_.handle(), g + "/velocity", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT,
                {hsize_t(nz), hsize_t(ny), hsize_t(nx), 3}, vel.data());
+  writeDataset(file_.handle(), g + "/time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {1}, &time);
   for (std::size_t c = 0; c < capsule_vertices.size(); ++c) {
     std::vector<double> flat;
     for (const auto& v : capsule_vertices[c]) flat.insert(flat.end(), {v[0], v[1], v[2]});
@@ -77,6 +113,18 @@ void SnapshotWriter::write(long step, double time, const lattice::Fluid& fluid,
     steps_.push_back(step);
     times_.push_back(time);
   }
+  // Keep the list in step order (resumed runs find theirs on disk).
+  std::vector<std::size_t> order(steps_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return steps_[a] < steps_[b]; });
+  std::vector<long> s;
+  std::vector<double> t;
+  for (auto k : order) {
+    s.push_back(steps_[k]);
+    t.push_back(times_[k]);
+  }
+  steps_ = s;
+  times_ = t;
   writeXdmf();
 }
 

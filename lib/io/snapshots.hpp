@@ -25,6 +25,8 @@ class SnapshotWriter {
   void write(long step, double time, const lattice::Fluid& fluid,
              const std::vector<std::vector<membrane::Vec3>>& capsule_vertices);
   int count() const { return int(steps_.size()); }
+  // Drops snapshots after `step` from the list (a resumed run rewrites them).
+  void forgetAfter(long step);
 
  private:
   void writeXdmf() const;

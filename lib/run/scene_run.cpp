@@ -156,6 +156,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     std::vector<std::vector<membrane::Face>> faces;
     for (const auto& c : flow.capsules()) faces.push_back(c.restMesh().faces);
     snapshots = std::make_unique<io::SnapshotWriter>(out_dir, d.nodes, faces, options.resume);
+    snapshots->forgetAfter(flow.time());
   }
   auto snapshot = [&] {
     if (snapshots && (flow.time() % (d.snapshot_outputs * d.output_steps) == 0 || flow.time() >= d.total_steps))

@@ -24,9 +24,10 @@ faces = 320
 [run]
 strain = 3.0
 output_every = 0.05
+snapshot_every = 1.0
 TOML
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
-same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && cmp -s "$1/capsule0.csv" "$2/capsule0.csv"; }
+same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && h5diff -q "$1/fields.h5" "$2/fields.h5" && cmp -s "$1/capsule0.csv" "$2/capsule0.csv" && cmp -s "$1/fields.xmf" "$2/fields.xmf"; }
 wait_rows() { for _ in $(seq 1 600); do [ -f "$1/capsule0.csv" ] && [ "$(wc -l < "$1/capsule0.csv")" -ge "$2" ] && return 0; sleep 0.05; done; return 1; }
 
 "$sp" run "$work/scene.toml" --out "$work/A" > /dev/null 2>&1
