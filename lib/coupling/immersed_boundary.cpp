@@ -69,6 +69,16 @@ NodeBox ImmersedBoundary::stencilBox(const std::vector<Vec3>& points) const {
 
 void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points,
                                    std::vector<Vec3>& U) const {
+  Scratch scratch{std::move(buffer_), std::move(needed_)};
+  interpolate(fluid, points, U, scratch);
+  buffer_ = std::move(scratch.velocities);
+  needed_ = std::move(scratch.needed);
+}
+
+void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points, std::vector<Vec3>& U,
+                                   Scratch& scratch) const {
+  auto& buffer_ = scratch.velocities;
+  auto& needed_ = scratch.needed;
   U.assign(points.size(), Vec3{0, 0, 0});
   if (points.empty()) return;
   const NodeBox nb = stencilBox(points);
@@ -110,13 +120,11 @@ void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const std::vecto
   }
 }
 
-Vec3 ImmersedBoundary::spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F,
-                              NodeBox* written) const {
+NodeBox ImmersedBoundary::spreadToBuffer(const std::vector<Vec3>& points, const std::vector<Vec3>& F,
+                                         std::vector<Vec3>& buffer, Vec3& dropped) const {
   if (points.size() != F.size()) throw std::invalid_argument("spread: points and forces differ in number");
-  Vec3 dropped{0, 0, 0};
-  if (points.empty()) return dropped;
   const NodeBox nb = stencilBox(points);
-  buffer_.assign(std::size_t(nb.size[0] * nb.size[1] * nb.size[2]), Vec3{0, 0, 0});
+  buffer.assign(std::size_t(nb.size[0] * nb.size[1] * nb.size[2]), Vec3{0, 0, 0});
   for (std::size_t p = 0; p < points.size(); ++p) {
     const PointStencil s = stencilOf(box_, kernel_, points[p]);
     for (int k = 0; k < s.a[2].count; ++k)
@@ -127,10 +135,18 @@ Vec3 ImmersedBoundary::spread(lattice::Fluid& fluid, const std::vector<Vec3>& po
             for (int d = 0; d < 3; ++d) dropped[d] += F[p][d] * wgt;
             continue;
           }
-          Vec3& b = buffer_[nb.index(s.a[0].raw[i], s.a[1].raw[j], s.a[2].raw[k])];
+          Vec3& b = buffer[nb.index(s.a[0].raw[i], s.a[1].raw[j], s.a[2].raw[k])];
           for (int d = 0; d < 3; ++d) b[d] += F[p][d] * wgt;
         }
   }
+  return nb;
+}
+
+Vec3 ImmersedBoundary::spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F,
+                              NodeBox* written) const {
+  Vec3 dropped{0, 0, 0};
+  if (points.empty()) return dropped;
+  const NodeBox nb = spreadToBuffer(points, F, buffer_, dropped);
   fluid.addForceBox(nb.lo, nb.size, buffer_);
   if (written) *written = nb;
   return dropped;

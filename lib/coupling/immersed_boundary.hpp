@@ -50,6 +50,13 @@ class ImmersedBoundary {
   // velocity is fetched once for the box around all stencils, then summed
   // per point in parallel (each point on its own: thread-count independent).
   void interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points, std::vector<Vec3>& U) const;
+  // The same with caller-owned scratch (thread-safe: one scratch per thread).
+  struct Scratch {
+    std::vector<Vec3> velocities;
+    std::vector<char> needed;
+  };
+  void interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points, std::vector<Vec3>& U,
+                   Scratch& scratch) const;
 
   // Adds F[p] * weight to the fluid's force field at every stencil node: the
   // points are summed in order into a box buffer, which is then added to the
@@ -57,6 +64,11 @@ class ImmersedBoundary {
   // `written`, if given, receives the node box that was written.
   Vec3 spread(lattice::Fluid& fluid, const std::vector<Vec3>& points, const std::vector<Vec3>& F,
               NodeBox* written = nullptr) const;
+  // The first half of spread(): the force density on the points' node box,
+  // summed in point order into `buffer` (thread-safe: no shared scratch).
+  // Adds the force dropped beyond walls to `dropped`.
+  NodeBox spreadToBuffer(const std::vector<Vec3>& points, const std::vector<Vec3>& F, std::vector<Vec3>& buffer,
+                         Vec3& dropped) const;
 
  private:
   NodeBox stencilBox(const std::vector<Vec3>& points) const;

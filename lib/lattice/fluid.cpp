@@ -207,12 +207,22 @@ class FluidT final : public Fluid {
   void clearForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size) override {
     if (!params_.force_field) throw std::logic_error("fluid has no force field");
     checkBox(lo, size);
+    const bool inside_x = lo[0] >= 0 && lo[0] + size[0] <= nx_;
     for (long k = 0; k < size[2]; ++k)
-      for (long j = 0; j < size[1]; ++j)
+      for (long j = 0; j < size[1]; ++j) {
+        const long y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
+        if (inside_x && size[0] > 0) {  // whole blocks of the row: lanes outside the box are zeroed too, which
+                                        // is harmless, every force of the last step is being cleared
+          const long b0 = (lo[0] + L) / L, b1 = (lo[0] + size[0] - 1 + L) / L;
+          std::memset(force_.data + (z + 1) * fplane_ + (y + 1) * frow_ + b0 * (3 * L), 0,
+                      sizeof(S) * std::size_t((b1 - b0 + 1) * 3 * L));
+          continue;
+        }
         for (long i = 0; i < size[0]; ++i) {
-          const long x = wrap(lo[0] + i, 0), y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
+          const long x = wrap(lo[0] + i, 0);
           for (int a = 0; a < 3; ++a) force_.data[forceSlot(a, x, y, z)] = S(0);
         }
+      }
   }
 
   void addForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size,

@@ -111,41 +111,61 @@ void CapsuleFlow::step() {
   for (const auto& b : written_) fluid_->clearForceBox(b.lo, b.size);
   written_.assign(capsules_.size(), coupling::NodeBox{});
   dropped_ = {0, 0, 0};
-  for (std::size_t c = 0; c < capsules_.size(); ++c) {
+  // Each capsule's force density is summed into its own box buffer in
+  // parallel; the buffers are then added to the field in capsule order.
+  std::vector<coupling::Vec3> dropped(capsules_.size(), coupling::Vec3{0, 0, 0});
+  spreadBuffers_.resize(capsules_.size());
+#pragma omp parallel for schedule(static, 1)
+  for (long c = 0; c < nc; ++c) {
     const auto& x = capsules_[c].positions();
-    points_.resize(x.size());
-    pointForces_.resize(x.size());
+    std::vector<coupling::Vec3> pts(x.size()), fs(x.size());
     for (std::size_t v = 0; v < x.size(); ++v) {
       const auto& f = forces_[c][v];
-      if (!std::isfinite(f[0]) || !std::isfinite(f[1]) || !std::isfinite(f[2]))
-        throw SimulationFailure("capsule " + std::to_string(c) + ": non-finite membrane force at vertex " +
-                                std::to_string(v) + " at step " + std::to_string(time()));
-      points_[v] = {x[v][0], x[v][1], x[v][2]};
-      pointForces_[v] = {f[0], f[1], f[2]};
+      if (!std::isfinite(f[0]) || !std::isfinite(f[1]) || !std::isfinite(f[2])) {
+        if (failure[c].empty())
+          failure[c] = "capsule " + std::to_string(c) + ": non-finite membrane force at vertex " + std::to_string(v) +
+                       " at step " + std::to_string(time());
+        continue;
+      }
+      pts[v] = {x[v][0], x[v][1], x[v][2]};
+      fs[v] = {f[0], f[1], f[2]};
     }
-    const auto d = ib_.spread(*fluid_, points_, pointForces_, &written_[c]);
-    for (int a = 0; a < 3; ++a) dropped_[a] += d[a];
+    if (failure[c].empty()) written_[c] = ib_.spreadToBuffer(pts, fs, spreadBuffers_[c], dropped[c]);
+  }
+  for (const auto& msg : failure)
+    if (!msg.empty()) throw SimulationFailure(msg);
+  for (std::size_t c = 0; c < capsules_.size(); ++c) {
+    fluid_->addForceBox(written_[c].lo, written_[c].size, spreadBuffers_[c]);
+    for (int a = 0; a < 3; ++a) dropped_[a] += dropped[c][a];
   }
   times_.spread += secondsSince(clock);
   // 3. collide and stream
   fluid_->step();
   times_.fluid += secondsSince(clock);
-  // 4.-5. interpolate at X(t), advect
-  for (std::size_t c = 0; c < capsules_.size(); ++c) {
+  // 4.-5. interpolate at X(t), advect; capsules in parallel (nested loops
+  // inside run on one thread each), each with its own scratch.
+  interpScratch_.resize(capsules_.size());
+#pragma omp parallel for schedule(static, 1) if (nc > 1)
+  for (long c = 0; c < nc; ++c) {
     auto& x = capsules_[c].positions();
-    points_.resize(x.size());
-    for (std::size_t v = 0; v < x.size(); ++v) points_[v] = {x[v][0], x[v][1], x[v][2]};
-    ib_.interpolate(*fluid_, points_, velocities_);
+    std::vector<coupling::Vec3> pts(x.size()), vel;
+    for (std::size_t v = 0; v < x.size(); ++v) pts[v] = {x[v][0], x[v][1], x[v][2]};
+    ib_.interpolate(*fluid_, pts, vel, interpScratch_[c]);
     for (std::size_t v = 0; v < x.size(); ++v) {
-      const auto& u = velocities_[v];
+      const auto& u = vel[v];
       const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-      if (!(speed <= params_.max_vertex_step))
-        throw SimulationFailure("capsule " + std::to_string(c) + ": vertex " + std::to_string(v) + " moved " +
-                                std::to_string(speed) + " lattice spacings in one step at step " +
-                                std::to_string(time()) + " (limit " + std::to_string(params_.max_vertex_step) + ")");
+      if (!(speed <= params_.max_vertex_step)) {
+        if (failure[c].empty())
+          failure[c] = "capsule " + std::to_string(c) + ": vertex " + std::to_string(v) + " moved " +
+                       std::to_string(speed) + " lattice spacings in one step at step " + std::to_string(time()) +
+                       " (limit " + std::to_string(params_.max_vertex_step) + ")";
+        continue;
+      }
       x[v] += membrane::Vec3(u[0], u[1], u[2]);
     }
   }
+  for (const auto& msg : failure)
+    if (!msg.empty()) throw SimulationFailure(msg);
   times_.interpolate += secondsSince(clock);
 }
 

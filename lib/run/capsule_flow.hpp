@@ -77,6 +77,8 @@ class CapsuleFlow {
   coupling::Vec3 dropped_{0, 0, 0};
   PhaseTimes times_{};
   std::vector<coupling::NodeBox> written_;  // force-field boxes of the last spread
+  std::vector<std::vector<coupling::Vec3>> spreadBuffers_;  // per capsule
+  std::vector<coupling::ImmersedBoundary::Scratch> interpScratch_;  // per capsule
   bool field_clean_ = false;                // the whole field has been cleared once
   // scratch
   std::vector<std::vector<membrane::Vec3>> forces_;

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
+#include <cstring>
 
 #include "membrane/mesh.hpp"
 
@@ -56,6 +59,36 @@ TEST(CapsuleFlow, CapsuleInUniformFlowTranslatesWithoutDeforming) {
   // moves with the fluid to round-off over 3 lattice spacings of travel.
   EXPECT_LT(err, 1e-9);
   EXPECT_LT(flow.energies()[0].total(), 1e-20);
+}
+
+TEST(CapsuleFlow, SameBitsForOneAndTwoThreads) {
+  // Two capsules close enough to repel, in a shear-like wall-bounded box.
+  std::vector<double> out[2];
+  for (int t = 1; t <= 2; ++t) {
+    omp_set_num_threads(t);
+    boundary::Box box = boundary::periodicBox(30, 20, 20);
+    box.axes[2].kind = boundary::AxisKind::Walls;
+    box.axes[2].low_wall_velocity = {-0.01, 0, 0};
+    box.axes[2].high_wall_velocity = {0.01, 0, 0};
+    lattice::FluidParams fp;
+    fp.force_field = true;
+    auto fluid = lattice::Fluid::create(box, fp);
+    fluid->initialise([](long, long, long, double& rho, lattice::Vec3& u) { rho = 1; u = {0, 0, 0}; });
+    std::vector<membrane::Capsule> caps;
+    caps.push_back(sphere(4, {10.0, 10.0, 8.0}, 2e-3));
+    caps.push_back(sphere(4, {19.2, 10.0, 11.0}, 2e-3));
+    run::CapsuleFlowParams p;
+    p.repulsion = membrane::defaultRepulsion(1e-3, 2e-3);
+    run::CapsuleFlow flow(std::move(fluid), std::move(caps), p);
+    flow.run(60);
+    for (const auto& c : flow.capsules())
+      for (const auto& x : c.positions()) out[t - 1].insert(out[t - 1].end(), {x[0], x[1], x[2]});
+    const auto u = flow.fluid().velocity(15, 10, 10);
+    out[t - 1].insert(out[t - 1].end(), u.begin(), u.end());
+  }
+  omp_set_num_threads(2);
+  ASSERT_EQ(out[0].size(), out[1].size());
+  EXPECT_EQ(0, std::memcmp(out[0].data(), out[1].data(), out[0].size() * sizeof(double)));
 }
 
 TEST(CapsuleFlow, RefusesAFluidWithoutForceField) {
