@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -167,11 +168,15 @@ int runCommand(cli::Args& a) {
   std::signal(SIGTERM, onStopSignal);
   std::cerr << d.describe(s);
   const bool tty = isatty(2);
-  double last = -1;
+  double last = -1, f0 = -1;
+  const auto start = std::chrono::steady_clock::now();
   const auto r = run::runScene(s, d, dir, opt, [&](double f, double t, double mlups) {
-    if (tty) std::fprintf(stderr, "\r%5.1f %%  t = %.3f  %.0f MLUPS   ", 100 * f, t, mlups);
+    if (f0 < 0) f0 = f;  // a resumed run starts part-way
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = f > f0 ? el * (1 - f) / (f - f0) : 0;
+    if (tty) std::fprintf(stderr, "\r%5.1f %%  t = %.3f  %.0f MLUPS  ETA %.0f s   ", 100 * f, t, mlups, eta);
     else if (f - last >= 0.1 || f >= 1) {
-      std::fprintf(stderr, "progress %5.1f %%  t = %.3f  %.0f MLUPS\n", 100 * f, t, mlups);
+      std::fprintf(stderr, "progress %5.1f %%  t = %.3f  %.0f MLUPS  ETA %.0f s\n", 100 * f, t, mlups, eta);
       last = f;
     }
   });

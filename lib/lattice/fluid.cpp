@@ -242,6 +242,36 @@ class FluidT final : public Fluid {
         }
   }
 
+  Summary summary() const override {
+    std::vector<double> plane(nz_, 0.0), fastest(nz_, 0.0);
+#pragma omp parallel for schedule(static)
+    for (long z = 0; z < nz_; ++z) {
+      double s = 0, m = 0;
+      for (long y = 0; y < ny_; ++y)
+        for (long x = 0; x < nx_; ++x) {
+          S g[Q];
+          gather(x, y, z, g);
+          double d = 1, j[3] = {0, 0, 0};
+          for (int i = 0; i < Q; ++i) {
+            d += double(g[i]);
+            for (int a = 0; a < 3; ++a) j[a] += c[i][a] * double(g[i]);
+          }
+          s += d;
+          const double u2 = (j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / (d * d);
+          m = (u2 > m || u2 != u2) ? u2 : m;  // NaN wins, so a blow-up is seen
+        }
+      plane[z] = s;
+      fastest[z] = m;
+    }
+    Summary r;
+    for (long z = 0; z < nz_; ++z) {
+      r.mass += plane[z];
+      if (fastest[z] > r.max_speed || fastest[z] != fastest[z]) r.max_speed = fastest[z];
+    }
+    r.max_speed = std::sqrt(r.max_speed);
+    return r;
+  }
+
   double totalMass() const override {
     std::vector<double> plane(nz_, 0.0);
 #pragma omp parallel for schedule(static)

@@ -79,6 +79,13 @@ class Fluid {
   virtual void addForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size,
                            const std::vector<Vec3>& force) = 0;
 
+  // Total mass and the largest speed over all fluid nodes, in one pass (for
+  // the run's failure checks; deterministic).
+  struct Summary {
+    double mass = 0, max_speed = 0;
+  };
+  virtual Summary summary() const = 0;
+
   // Sum of the density over all fluid nodes (deterministic order, in FP64).
   virtual double totalMass() const = 0;
   // Momentum given to the walls by the fluid in the last step (momentum exchange

@@ -12,6 +12,7 @@ CapsuleFlow::CapsuleFlow(std::unique_ptr<lattice::Fluid> fluid, std::vector<memb
     throw std::invalid_argument("capsule flow needs a fluid with a force field");
   if (capsules_.size() > 1) params_.repulsion.validate();
   energies_.resize(capsules_.size());
+  meanVelocity_.assign(capsules_.size(), coupling::Vec3{0, 0, 0});
   forces_.resize(capsules_.size());
 }
 
@@ -162,7 +163,18 @@ void CapsuleFlow::step() {
         continue;
       }
       x[v] += membrane::Vec3(u[0], u[1], u[2]);
+      // A vertex beyond a wall has left the fluid (walls at -1/2 and n - 1/2).
+      for (int a = 0; a < 3; ++a)
+        if (fluid_->box().axes[a].kind == boundary::AxisKind::Walls &&
+            (x[v][a] < -0.5 || x[v][a] > fluid_->box().nodes[a] - 0.5) && failure[c].empty())
+          failure[c] = "capsule " + std::to_string(c) + ": vertex " + std::to_string(v) + " crossed the " +
+                       boundary::axisName(a) + " wall at step " + std::to_string(time() - 1);
     }
+    coupling::Vec3 mean{0, 0, 0};
+    for (const auto& u : vel)
+      for (int a = 0; a < 3; ++a) mean[a] += u[a];
+    for (int a = 0; a < 3; ++a) mean[a] /= double(vel.size());
+    meanVelocity_[c] = mean;
   }
   for (const auto& msg : failure)
     if (!msg.empty()) throw SimulationFailure(msg);

@@ -54,6 +54,8 @@ class CapsuleFlow {
   // Vertex positions of every capsule, to save or restore a checkpoint.
   std::vector<std::vector<membrane::Vec3>> positions() const;
   void setPositions(const std::vector<std::vector<membrane::Vec3>>& x);
+  // Mean velocity of each capsule's vertices in the last step (lattice units).
+  const std::vector<coupling::Vec3>& meanVelocity() const { return meanVelocity_; }
   // Membrane energies of the last step's forces, per capsule.
   const std::vector<membrane::CapsuleEnergies>& energies() const { return energies_; }
   // Force spread beyond walls in the last step (should stay zero).
@@ -74,6 +76,7 @@ class CapsuleFlow {
   CapsuleFlowParams params_;
   coupling::ImmersedBoundary ib_;
   std::vector<membrane::CapsuleEnergies> energies_;
+  std::vector<coupling::Vec3> meanVelocity_;
   coupling::Vec3 dropped_{0, 0, 0};
   PhaseTimes times_{};
   std::vector<coupling::NodeBox> written_;  // force-field boxes of the last spread

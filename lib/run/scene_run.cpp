@@ -33,10 +33,12 @@ boundary::Box buildBox(const scene::Scene& s, const scene::Derived& d) {
   return b;
 }
 
-const std::vector<std::string> kColumns = {"step", "time", "x", "y", "z", "D", "inclination_deg",
-                                           "area_rel", "volume_rel", "E_elastic", "E_bending"};
+const std::vector<std::string> kColumns = {"step",      "time",      "x",          "y",          "z",
+                                           "vx_lu",     "vy_lu",     "vz_lu",      "D",          "inclination_deg",
+                                           "area_rel",  "volume_rel", "E_elastic", "E_bending"};
 
 volatile std::sig_atomic_t g_stop = 0;
+constexpr double kMachHardLimit = 0.35;  // during a run (the scene check refuses a nominal Ma > 0.3)
 
 }  // namespace
 
@@ -183,7 +185,9 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
       const double area = membrane::surfaceArea(cap.positions(), cap.restMesh().faces);
       const std::vector<double> row = {double(flow.time()), flow.time() / d.time_unit_steps,
                                        (m.centroid[0] - 0.5 * (d.nodes[0] - 1)) / s.a, (m.centroid[1] - cy) / s.a,
-                                       (m.centroid[2] - cz) / s.a, td.D, td.inclination * 180 / 3.141592653589793,
+                                       (m.centroid[2] - cz) / s.a, flow.meanVelocity()[k][0],
+                                       flow.meanVelocity()[k][1], flow.meanVelocity()[k][2], td.D,
+                                       td.inclination * 180 / 3.141592653589793,
                                        area / cap.restArea(), m.volume / cap.restVolume(), E.elastic, E.bending};
       writers[k].append(row);
       for (std::size_t i = 0; i < row.size(); ++i) csv[k] << (i ? "," : "") << row[i];
@@ -208,12 +212,16 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
         r.interrupted = true;
         break;
       }
-      // The fluid blowing up shows in its mass first (one pass, every output).
-      const double mass = flow.fluid().totalMass();
-      if (!std::isfinite(mass) || std::fabs(mass / fluid_nodes - 1) > 0.5)
-        throw SimulationFailure("the fluid became unstable (total mass " + std::to_string(mass / fluid_nodes) +
+      // A blow-up shows in the mass and the fastest node (one pass, every output).
+      const auto sum = flow.fluid().summary();
+      if (!std::isfinite(sum.mass) || !std::isfinite(sum.max_speed) || std::fabs(sum.mass / fluid_nodes - 1) > 0.5)
+        throw SimulationFailure("the fluid became unstable (mass " + std::to_string(sum.mass / fluid_nodes) +
                                 " per node) at step " + std::to_string(flow.time()) +
                                 ": lower the Mach number or raise tau");
+      const double mach = sum.max_speed / std::sqrt(lattice::cs2);
+      if (mach > kMachHardLimit)
+        throw SimulationFailure("Ma reached " + std::to_string(mach) + " > " + std::to_string(kMachHardLimit) +
+                                " at step " + std::to_string(flow.time()) + ": the flow has left the method's range");
       record();
       snapshot();
       file.flush();

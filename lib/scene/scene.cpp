@@ -146,6 +146,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
 
   const Table& sc = section(t, "scene", true);
   onlyKeys(sc, "scene", {"kind", "title"});
+  if (const auto it = sc.find("title"); it != sc.end() && !it->second.is_string()) bad("scene.title", "must be a string");
   s.kind = text(sc, "scene", "kind", "", {"shear", "duct"}) == "duct" ? Kind::Duct : Kind::Shear;
   if (sc.find("kind") == sc.end()) bad("scene.kind", "missing (shear or duct)");
 

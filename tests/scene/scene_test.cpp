@@ -130,6 +130,54 @@ TEST(Scene, RefusesWhatTheMethodCannotDo) {
   expectRefusal(kShear, {"box.size=[2.5, 10.0, 10.0]"}, "box.size");   // capsule meets its periodic image
 }
 
+// Every key of both scene kinds, with a wrong type and an out-of-range (or
+// unknown) value: each error names the key.
+TEST(Scene, EveryKeyIsChecked) {
+  struct Bad {
+    const std::string* scene;
+    std::string set, key;
+  };
+  const std::vector<Bad> cases = {
+      {&kShear, "scene.kind=3", "scene.kind"},
+      {&kShear, "scene.kind=\"pipe\"", "scene.kind"},
+      {&kShear, "scene.title=1", "scene.title"},
+      {&kDuct, "flow.Re_c=\"ten\"", "flow.Re_c"},
+      {&kDuct, "flow.Re_c=0", "flow.Re_c"},
+      {&kDuct, "flow.reference_length=\"a\"", "flow.reference_length"},
+      {&kDuct, "flow.reference_length=2", "flow.reference_length"},
+      {&kShear, "box.size=[10.0, 10.0, -1.0]", "box.size"},
+      {&kShear, "numerics.a=\"big\"", "numerics.a"},
+      {&kShear, "numerics.a=1", "numerics.a"},
+      {&kShear, "numerics.tau=true", "numerics.tau"},
+      {&kShear, "numerics.collision=\"mrt\"", "numerics.collision"},
+      {&kShear, "numerics.precision=\"fp16\"", "numerics.precision"},
+      {&kShear, "numerics.kernel=3", "numerics.kernel"},
+      {&kShear, "numerics.trt_magic=0", "numerics.trt_magic"},
+      {&kShear, "capsule.0.law=\"hooke\"", "capsule.0.law"},
+      {&kShear, "capsule.0.Ca=\"soft\"", "capsule.0.Ca"},
+      {&kDuct, "capsule.0.La=-1", "capsule.0.La"},
+      {&kShear, "capsule.1.kappa_alpha=-2", "capsule.1.kappa_alpha"},
+      {&kShear, "capsule.1.kappa_b=-0.1", "capsule.1.kappa_b"},
+      {&kShear, "capsule.1.faces=\"many\"", "capsule.1.faces"},
+      {&kShear, "capsule.1.position=[0.0, 0.0]", "capsule.1.position"},
+      {&kShear, "run.strain=\"long\"", "run.strain"},
+      {&kDuct, "run.advection_times=-5", "run.advection_times"},
+      {&kDuct, "run.strain=5", "run.strain"},  // the shear unit in a duct scene
+      {&kShear, "run.output_every=0", "run.output_every"},
+      {&kShear, "run.snapshot_every=-1", "run.snapshot_every"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.set);
+    expectRefusal(*c.scene, {c.set}, c.key);
+  }
+}
+
+TEST(Scene, OverrideSyntaxErrors) {
+  expectRefusal(kShear, {"flow.Re_p"}, "--set 'flow.Re_p'");
+  expectRefusal(kShear, {"capsule.7.Ca=0.1"}, "no capsule 7");
+  expectRefusal(kShear, {"flow.Re_p=fast"}, "not valid TOML");
+}
+
 TEST(Scene, SyntaxErrorIsOneLine) {
   expectRefusal("[scene\nkind = 1", {}, "syntax");
 }
