@@ -143,11 +143,13 @@ void CapsuleFlow::step() {
   // 3. collide and stream
   fluid_->step();
   times_.fluid += secondsSince(clock);
-  // 4.-5. interpolate at X(t), advect; capsules in parallel (nested loops
-  // inside run on one thread each), each with its own scratch.
+  // 4.-5. interpolate at X(t), advect. With several capsules they run in
+  // parallel, one per thread (the interpolation's own loops then run on that
+  // thread); a single capsule uses the interpolation's parallel loops. (An
+  // inactive outer region would make those loops nested teams, which libgomp
+  // creates anew each time: 20x slower.)
   interpScratch_.resize(capsules_.size());
-#pragma omp parallel for schedule(static, 1) if (nc > 1)
-  for (long c = 0; c < nc; ++c) {
+  auto advect = [&](long c) {
     auto& x = capsules_[c].positions();
     std::vector<coupling::Vec3> pts(x.size()), vel;
     for (std::size_t v = 0; v < x.size(); ++v) pts[v] = {x[v][0], x[v][1], x[v][2]};
@@ -175,6 +177,12 @@ void CapsuleFlow::step() {
       for (int a = 0; a < 3; ++a) mean[a] += u[a];
     for (int a = 0; a < 3; ++a) mean[a] /= double(vel.size());
     meanVelocity_[c] = mean;
+  };
+  if (nc == 1) {
+    advect(0);
+  } else {
+#pragma omp parallel for schedule(static, 1)
+    for (long c = 0; c < nc; ++c) advect(c);
   }
   for (const auto& msg : failure)
     if (!msg.empty()) throw SimulationFailure(msg);

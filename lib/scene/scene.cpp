@@ -203,8 +203,15 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
 
   const Table& rn = section(t, "run", true);
   const std::string unit = s.kind == Kind::Shear ? "strain" : "advection_times";
-  onlyKeys(rn, "run", {unit, "output_every", "snapshot_every"});
-  s.run_length = number(rn, "run", unit, 0, true, 0, 1e7, true);
+  onlyKeys(rn, "run", {unit, "steps", "output_every", "snapshot_every"});
+  const bool by_steps = rn.find("steps") != rn.end();
+  if (by_steps && rn.find(unit) != rn.end()) bad("run.steps", "give either run." + unit + " or run.steps, not both");
+  if (by_steps) {
+    const auto& v = rn.at("steps");
+    if (!v.is_integer() || v.as_integer() < 1) bad("run.steps", "must be a positive integer");
+    s.run_steps = long(v.as_integer());
+  }
+  s.run_length = number(rn, "run", unit, 1, !by_steps, 0, 1e7, true);
   s.output_every = number(rn, "run", "output_every", s.run_length / 100, false, 0, 1e7, true);
   s.snapshot_every = number(rn, "run", "snapshot_every", 0, false, 0, 1e7);
   return s;
@@ -246,7 +253,7 @@ Derived derive(const Scene& s) {
   if (d.mach > 0.3) bad(s.kind == Kind::Shear ? "flow.Re_p" : "flow.Re_c",
                         "gives Ma = " + std::to_string(d.mach) + " > 0.3 (hard limit); lower it or raise numerics.a");
   if (d.mach > 0.1) d.warnings.push_back("Ma = " + std::to_string(d.mach) + " > 0.1: compressibility errors of order Ma^2");
-  d.total_steps = std::lround(s.run_length * d.time_unit_steps);
+  d.total_steps = s.run_steps > 0 ? s.run_steps : std::lround(s.run_length * d.time_unit_steps);
   d.output_steps = std::max(1L, std::lround(s.output_every * d.time_unit_steps));
   if (s.snapshot_every > 0) d.snapshot_outputs = std::max(1L, std::lround(s.snapshot_every / s.output_every));
   // Capsules: moduli, mesh size, clearance from walls and from each other.

@@ -36,6 +36,7 @@ struct Scene {
   coupling::Kernel kernel = coupling::Kernel::ThreePoint;
   std::vector<CapsuleSpec> capsules;
   double run_length = 1;    // strain gamma_dot t (shear) or advection times t/t_ad (duct)
+  long run_steps = 0;       // [run] steps: the run length in lattice steps instead (0 = not given)
   double output_every = 0.1;  // in the same unit
   double snapshot_every = 0;  // field + mesh snapshots (fields.h5, fields.xmf); 0 = none
   std::string source;       // the scene text as read, for provenance

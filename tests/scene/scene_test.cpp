@@ -172,6 +172,14 @@ TEST(Scene, EveryKeyIsChecked) {
   }
 }
 
+TEST(Scene, RunLengthInSteps) {
+  std::string t = kShear;
+  t.replace(t.find("strain = 2.0"), 12, "steps = 1234");
+  EXPECT_EQ(derive(parseScene(t, "s.toml")).total_steps, 1234);
+  expectRefusal(kShear, {"run.steps=100"}, "run.steps");   // both a strain and steps
+  expectRefusal(t, {"run.steps=2.5"}, "run.steps");
+}
+
 TEST(Scene, OverrideSyntaxErrors) {
   expectRefusal(kShear, {"flow.Re_p"}, "--set 'flow.Re_p'");
   expectRefusal(kShear, {"capsule.7.Ca=0.1"}, "no capsule 7");
