@@ -207,8 +207,12 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   try {
     while (flow.time() < d.total_steps) {
       const long n = std::min(d.output_steps - flow.time() % d.output_steps, d.total_steps - flow.time());
-      for (long k = 0; k < n && !g_stop; ++k) flow.step();
-      if (g_stop) {  // SIGINT/SIGTERM: keep what was computed, resumable
+      long done = 0;
+      for (; done < n && !g_stop; ++done) flow.step();
+      // SIGINT/SIGTERM: keep what was computed, resumable. A stop that lands
+      // exactly on an output step still writes that output first, or the
+      // resumed run (which continues to the next output) would skip it.
+      if (g_stop && done < n) {
         r.interrupted = true;
         break;
       }
@@ -231,6 +235,10 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
       if (progress)
         progress(double(flow.time()) / d.total_steps, flow.time() / d.time_unit_steps,
                  double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * (flow.time() - start) / el / 1e6);
+      if (g_stop) {
+        r.interrupted = true;
+        break;
+      }
     }
     if (r.interrupted) checkpoint();
   } catch (const SimulationFailure& e) {
