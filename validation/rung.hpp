@@ -1,6 +1,8 @@
 #pragma once
 // A rung of the validation ladder reports a list of cases; each compares one
 // measured error against its tolerance, which is stated with its reference.
+#include <cstdarg>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,16 @@ struct Report {
 // Runs a rung by name ("fluid", "membrane", "capsule-shear"); throws std::invalid_argument for unknown rungs.
 Report runRung(const std::string& rung, bool quick);
 std::vector<std::string> rungNames();
+
+// printf-style formatting of the numbers in a case's detail text (checked by -Wformat).
+__attribute__((format(printf, 1, 2))) inline std::string fmt(const char* f, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, f);
+  std::vsnprintf(buf, sizeof buf, f, args);
+  va_end(args);
+  return buf;
+}
 
 Report runFluidRung(bool quick);
 Report runCapsuleShearRung(bool quick);

@@ -8,6 +8,24 @@
 
 namespace softpair::scene {
 
+std::vector<double> runToSteadyProfile(lattice::Fluid& fluid, long interval, double tolerance, long max_steps) {
+  const long ny = fluid.box().nodes[1], nz = fluid.box().nodes[2];
+  std::vector<double> u(ny * nz, 0.0);
+  for (;;) {
+    fluid.run(interval);
+    double change = 0, umax = 0;
+    for (long z = 0; z < nz; ++z)
+      for (long y = 0; y < ny; ++y) {
+        const double ux = fluid.velocity(0, y, z)[0];
+        change = std::max(change, std::fabs(ux - u[z * ny + y]));
+        umax = std::max(umax, std::fabs(ux));
+        u[z * ny + y] = ux;
+      }
+    if (!std::isfinite(umax)) throw std::runtime_error("duct flow became non-finite at step " + std::to_string(fluid.time()));
+    if (change <= tolerance * umax || fluid.time() >= max_steps) return u;
+  }
+}
+
 DuctFlowResult runDuctFlow(const DuctFlowConfig& cfg) {
   if (cfg.nodes_short < 2) throw std::invalid_argument("duct needs at least 2 nodes across its short side");
   if (!(cfg.aspect >= 1)) throw std::invalid_argument("duct aspect ratio w/h must be >= 1");
@@ -29,21 +47,8 @@ DuctFlowResult runDuctFlow(const DuctFlowConfig& cfg) {
   p.body_force = {r.body_force, 0, 0};
   auto fluid = lattice::Fluid::create(boundary::ductBox(1, ny, nz), p);
   fluid->initialise([](long, long, long, double& rho, lattice::Vec3& u) { rho = 1; u = {0, 0, 0}; });
-  std::vector<double> u(ny * nz, 0.0);
-  for (;;) {
-    fluid->run(100);
-    double change = 0, umax = 0;
-    for (long z = 0; z < nz; ++z)
-      for (long y = 0; y < ny; ++y) {
-        const double ux = fluid->velocity(0, y, z)[0];
-        change = std::max(change, std::fabs(ux - u[z * ny + y]));
-        umax = std::max(umax, ux);
-        u[z * ny + y] = ux;
-      }
-    if (!std::isfinite(umax)) throw std::runtime_error("duct flow became non-finite at step " + std::to_string(fluid->time()));
-    r.u_max = umax;
-    if (change <= cfg.tolerance * umax || fluid->time() >= cfg.max_steps) break;
-  }
+  const std::vector<double> u = runToSteadyProfile(*fluid, 100, cfg.tolerance, cfg.max_steps);
+  for (double ux : u) r.u_max = std::max(r.u_max, ux);
   r.steps = fluid->time();
   double se = 0, sa = 0;
   for (long z = 0; z < nz; ++z)

@@ -29,4 +29,10 @@ struct DuctFlowResult {
 
 DuctFlowResult runDuctFlow(const DuctFlowConfig& cfg);
 
+// Steps a duct fluid (1 node along x) until its axial velocity profile
+// changes by at most `tolerance` relative to its peak per `interval` steps, or
+// `max_steps` is reached; returns u_x over the cross-section ([z][y]). Throws
+// std::runtime_error if the profile becomes non-finite.
+std::vector<double> runToSteadyProfile(lattice::Fluid& fluid, long interval, double tolerance, long max_steps);
+
 }  // namespace softpair::scene

@@ -110,11 +110,6 @@ double referenceSteady(const std::string& file) {
   return last;
 }
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0, double e = 0) {
-  char buf[320];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d, e);
-  return buf;
-}
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include "analysis/duct_flow.hpp"
 #include "analysis/fit.hpp"
 #include "lattice/fluid.hpp"
+#include "scene/duct_flow.hpp"
 #include "rung.hpp"
 
 namespace softpair::validation {
@@ -37,11 +38,6 @@ lattice::FluidParams paramsFor(const Variant& v, double tau) {
   return p;
 }
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
-  return buf;
-}
 
 // ---------------------------------------------------------------- Poiseuille
 struct DuctResult {
@@ -66,20 +62,8 @@ DuctResult poiseuille(long n, int aspect, const Variant& v) {
   const double efold = 1.0 / (nu * pi * pi * (1.0 / (4 * bs * bs) + 1.0 / (4 * bl * bl)));
   const long max_steps = long(45 * efold);
   const double tol = v.precision == Precision::FP64 ? 1e-13 : 1e-7;
-  std::vector<double> u(ny * nz, 0.0), prev(ny * nz, 0.0);
+  const std::vector<double> u = scene::runToSteadyProfile(*fluid, 200, tol, max_steps);
   DuctResult r;
-  for (;;) {
-    fluid->run(200);
-    double change = 0, umax = 0;
-    for (long z = 0; z < nz; ++z)
-      for (long y = 0; y < ny; ++y) {
-        const double ux = fluid->velocity(0, y, z)[0];
-        change = std::max(change, std::fabs(ux - prev[z * ny + y]));
-        umax = std::max(umax, std::fabs(ux));
-        u[z * ny + y] = prev[z * ny + y] = ux;
-      }
-    if (change <= tol * umax || fluid->time() >= max_steps) break;
-  }
   r.steps = fluid->time();
   double se = 0, sa = 0, emax = 0, amax = 0;
   for (long z = 0; z < nz; ++z)

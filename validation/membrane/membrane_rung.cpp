@@ -17,11 +17,6 @@ namespace {
 
 using namespace membrane;
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
-}
 
 CapsuleParams paramsFor(LawKind law, double kappa_b) {
   CapsuleParams p;
