@@ -24,12 +24,11 @@ find_package(GSL REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(GTest REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SOFTPAIR_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SOFTPAIR_GIT_COMMIT)
-  set(SOFTPAIR_GIT_COMMIT "unknown")
-endif()
+# The commit every output records (provenance), refreshed at each build.
+add_custom_target(softpair_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/git_commit.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_commit.hpp)
 
 add_subdirectory(lib)
 add_subdirectory(validation)

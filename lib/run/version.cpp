@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include "git_commit.hpp"  // generated at build time (cmake/git_commit.cmake)
+
 namespace softpair::run {
 
 std::string gitCommit() { return SOFTPAIR_GIT_COMMIT; }

@@ -128,6 +128,15 @@ void applyOverride(toml::value& root, const std::string& spec) {
 
 }  // namespace
 
+// The flow's velocity scale per unit viscosity: the wall speed (shear,
+// eq. 4 with gamma_dot = 2 u_w / L) or U_max (duct, eq. 5).
+static double velocityPerViscosity(const Scene& s) {
+  const double nz = double(std::lround(s.box[2] * s.a));
+  if (s.kind == Kind::Shear) return 0.5 * nz * s.reynolds / (s.a * s.a);
+  const double ny = double(std::lround(s.box[1] * s.a));
+  return s.reynolds / (0.5 * (s.reference_length == "h" ? nz : ny));
+}
+
 Scene parseScene(const std::string& source, const std::string& name, const std::vector<std::string>& overrides) {
   toml::value root;
   try {
@@ -166,13 +175,24 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   s.box = triple(bx, "box", "size", s.box, 0.1, 1e4);
 
   const Table& nm = section(t, "numerics", false);
-  onlyKeys(nm, "numerics", {"a", "tau", "collision", "precision", "kernel", "trt_magic"});
+  onlyKeys(nm, "numerics", {"a", "tau", "collision", "precision", "kernel", "trt_magic", "max_mach"});
   s.a = number(nm, "numerics", "a", 8, false, 2, 256);
   s.fluid.tau = number(nm, "numerics", "tau", 1.0, false, 0.5, 100, true);
   s.fluid.collision = lattice::parseCollision(text(nm, "numerics", "collision", "bgk", {"bgk", "trt"}));
   s.fluid.precision = lattice::parsePrecision(text(nm, "numerics", "precision", "fp64", {"fp64", "fp32"}));
   s.fluid.trt_magic = number(nm, "numerics", "trt_magic", 3.0 / 16, false, 0, 10, true);
   s.kernel = coupling::parseKernel(text(nm, "numerics", "kernel", "3pt", {"2pt", "3pt", "4pt"}));
+  // max_mach: tau becomes an upper bound, lowered so that the flow's velocity
+  // scale stays at Ma <= max_mach. At fixed Re the velocity scale grows as 1/a,
+  // so reduced resolutions keep the paper's Mach number instead of raising it.
+  s.max_mach = number(nm, "numerics", "max_mach", 0, false, 0, 0.3, true);
+  if (s.max_mach > 0) {
+    const double nu_limit = s.max_mach * std::sqrt(lattice::cs2) / velocityPerViscosity(s);
+    const double tau_limit = 0.5 + nu_limit / lattice::cs2;
+    if (tau_limit - 0.5 < 0.01)
+      bad("numerics.max_mach", "needs tau = " + std::to_string(tau_limit) + ", too close to 1/2; raise numerics.a");
+    s.fluid.tau = std::min(s.fluid.tau, tau_limit);
+  }
 
   const auto capsIt = t.find("capsule");
   if (capsIt != t.end()) {
@@ -303,6 +323,7 @@ std::string Derived::describe(const Scene& s) const {
     << "  lattice     " << nodes[0] << " x " << nodes[1] << " x " << nodes[2] << " nodes, a = " << s.a
     << " dx, tau = " << s.fluid.tau << " (nu = " << nu << "), " << lattice::name(s.fluid.collision) << ", "
     << lattice::name(s.fluid.precision) << ", IB kernel " << coupling::name(s.kernel) << "\n";
+  if (s.max_mach > 0) o << "  tau         capped so that Ma <= max_mach = " << s.max_mach << "\n";
   if (s.kind == Kind::Shear)
     o << "  flow        Re_p = " << s.reynolds << ": gamma_dot = " << gamma_dot << ", walls at +-" << wall_speed << "\n";
   else

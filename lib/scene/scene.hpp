@@ -34,6 +34,7 @@ struct Scene {
   double a = 8;                        // capsule radius in lattice spacings
   lattice::FluidParams fluid{};        // tau, collision, precision
   coupling::Kernel kernel = coupling::Kernel::ThreePoint;
+  double max_mach = 0;                 // [numerics] max_mach: tau lowered to keep Ma <= this (0 = off)
   std::vector<CapsuleSpec> capsules;
   double run_length = 1;    // strain gamma_dot t (shear) or advection times t/t_ad (duct)
   long run_steps = 0;       // [run] steps: the run length in lattice steps instead (0 = not given)

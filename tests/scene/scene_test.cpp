@@ -191,3 +191,19 @@ TEST(Scene, SyntaxErrorIsOneLine) {
 }
 
 }  // namespace
+
+// max_mach lowers tau so that the wall speed sits at the requested Mach number
+// (and leaves tau alone when the flow is already slower).
+TEST(Scene, MaxMachLowersTauToHoldTheMachNumber) {
+  const Scene fast = parseScene(kShear, "shear.toml", {"flow.Re_p=1.0", "numerics.max_mach=0.05"});
+  const Derived d = derive(fast);
+  EXPECT_LT(fast.fluid.tau, 1.0);
+  EXPECT_NEAR(d.mach, 0.05, 1e-12);
+  const Scene slow = parseScene(kShear, "shear.toml", {"flow.Re_p=0.01", "numerics.max_mach=0.05"});
+  EXPECT_EQ(slow.fluid.tau, 1.0);
+  EXPECT_LT(derive(slow).mach, 0.05);
+  const Scene duct = parseScene(kDuct, "duct.toml", {"numerics.max_mach=0.02"});
+  EXPECT_NEAR(derive(duct).mach, 0.02, 1e-12);
+  expectRefusal(kShear, {"numerics.max_mach=0.5"}, "numerics.max_mach");
+  expectRefusal(kShear, {"flow.Re_p=5.0", "numerics.max_mach=0.001"}, "numerics.max_mach");  // tau -> 1/2
+}

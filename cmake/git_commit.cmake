@@ -1,0 +1,16 @@
+# Writes OUT (a header defining SOFTPAIR_GIT_COMMIT) from `git describe` at
+# build time, so a binary never reports a commit older than its sources;
+# "-dirty" marks a build from uncommitted changes. Rewrites OUT only when the
+# text changes, so an unchanged commit rebuilds nothing.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${SRC} OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT commit)
+  set(commit "unknown")
+endif()
+set(text "#pragma once\n#define SOFTPAIR_GIT_COMMIT \"${commit}\"\n")
+if(EXISTS ${OUT})
+  file(READ ${OUT} old)
+endif()
+if(NOT "${old}" STREQUAL "${text}")
+  file(WRITE ${OUT} "${text}")
+endif()
