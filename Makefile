@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py
 
-.PHONY: all deps build test validate demo bench clean
+.PHONY: all deps build test validate demo bench clean fig2 fig2-speed
 
 all: build
 
@@ -31,6 +31,7 @@ validate: build
 	$(BUILD)/softpair validate fluid --json > $(BUILD)/validate_fluid.json
 	$(BUILD)/softpair validate membrane --json > $(BUILD)/validate_membrane.json
 	$(BUILD)/softpair validate capsule-shear --json > $(BUILD)/validate_capsule_shear.json
+	$(BUILD)/softpair validate shear-pair --json > $(BUILD)/validate_shear_pair.json
 
 # The main job on a shipped scene: one capsule in shear (HDF5 + CSV + plot),
 # then the capsule-free duct profile.
@@ -41,6 +42,15 @@ demo: build
 	$(BUILD)/softpair duct --out out/demo
 	gnuplot -e "datafile='out/demo/duct_profile.csv'; outfile='out/demo/duct_profile.png'" validation/fluid/duct_profile.gp
 	@echo "demo: out/demo/series.h5, capsule0.csv, deformation.png, duct_profile.csv, duct_profile.png"
+
+# Paper figures, one folder each under reproductions/ (README there):
+#   make fig2 [RES=quick|default|paper] [FORCE=1] [-j2]   runs what is missing, then plots
+fig2: build
+	$(MAKE) -C reproductions/fig02 SOFTPAIR=$(abspath $(BUILD))/softpair
+
+# The speed-accuracy study of the Fig. 2 scene (timed runs, one at a time).
+fig2-speed: build
+	$(MAKE) -C reproductions/fig02 speed SOFTPAIR=$(abspath $(BUILD))/softpair
 
 bench: build
 	$(BUILD)/softpair bench --size 128 --precision fp64 --threads 2 --json

@@ -5,8 +5,11 @@ add_library(softpair_lib STATIC
   boundary/box.cpp
   coupling/immersed_boundary.cpp
   coupling/kernels.cpp
+  analysis/curve.cpp
   analysis/duct_flow.cpp
   analysis/fit.cpp
+  analysis/shear_pair.cpp
+  analysis/shear_pair_summary.cpp
   io/checkpoint.cpp
   io/hdf5_series.cpp
   io/snapshots.cpp
@@ -14,6 +17,7 @@ add_library(softpair_lib STATIC
   perf/bench.cpp
   perf/capsule_bench.cpp
   run/capsule_flow.cpp
+  run/run_record.cpp
   run/scene_run.cpp
   run/version.cpp
   scene/duct_flow.cpp

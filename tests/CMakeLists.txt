@@ -6,6 +6,8 @@ function(softpair_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+softpair_test(analysis_curve_test analysis/curve_test.cpp)
+softpair_test(analysis_shear_pair_test analysis/shear_pair_test.cpp)
 softpair_test(lattice_collision_test lattice/collision_test.cpp)
 softpair_test(lattice_fluid_test lattice/fluid_test.cpp)
 softpair_test(boundary_box_test boundary/box_test.cpp)
@@ -27,6 +29,8 @@ add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
 add_test(NAME validate_membrane COMMAND softpair validate membrane --json)
 add_test(NAME validate_capsule_shear_quick COMMAND softpair validate capsule-shear --quick --json)
 set_tests_properties(validate_capsule_shear_quick PROPERTIES TIMEOUT 1800)
+add_test(NAME validate_shear_pair_quick COMMAND softpair validate shear-pair --quick --json)
+set_tests_properties(validate_shear_pair_quick PROPERTIES TIMEOUT 1800)
 # Checkpoint/restart bit-identity, SIGTERM, corrupt checkpoints (issue 4).
 add_test(NAME run_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 600)

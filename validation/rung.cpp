@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/json.hpp"
 #include "run/version.hpp"
 
 namespace softpair::validation {
@@ -16,21 +17,8 @@ bool Report::allPass() const {
   return !cases.empty();
 }
 
-static std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6e", v);
-  return b;
-}
-
-static std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    o += ch;
-  }
-  return o + "\"";
-}
+using io::jsonNumber;
+using io::jsonString;
 
 std::string Report::toJson() const {
   std::ostringstream o;
@@ -62,7 +50,7 @@ std::string Report::toText() const {
   return o.str();
 }
 
-std::vector<std::string> rungNames() { return {"fluid", "membrane", "capsule-shear"}; }
+std::vector<std::string> rungNames() { return {"fluid", "membrane", "capsule-shear", "shear-pair"}; }
 
 Report runRung(const std::string& rung, bool quick) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,6 +58,7 @@ Report runRung(const std::string& rung, bool quick) {
   if (rung == "fluid") r = runFluidRung(quick);
   else if (rung == "membrane") r = runMembraneRung(quick);
   else if (rung == "capsule-shear") r = runCapsuleShearRung(quick);
+  else if (rung == "shear-pair") r = runShearPairRung(quick);
   else {
     std::string known;
     for (const auto& n : rungNames()) known += (known.empty() ? "" : ", ") + n;

@@ -27,7 +27,7 @@ struct Report {
   std::string toText() const;
 };
 
-// Runs a rung by name ("fluid", "membrane", "capsule-shear"); throws std::invalid_argument for unknown rungs.
+// Runs a rung by name ("fluid", "membrane", "capsule-shear", "shear-pair"); throws std::invalid_argument for unknown rungs.
 Report runRung(const std::string& rung, bool quick);
 std::vector<std::string> rungNames();
 
@@ -44,5 +44,6 @@ __attribute__((format(printf, 1, 2))) inline std::string fmt(const char* f, ...)
 Report runFluidRung(bool quick);
 Report runCapsuleShearRung(bool quick);
 Report runMembraneRung(bool quick);
+Report runShearPairRung(bool quick);
 
 }  // namespace softpair::validation

@@ -13,12 +13,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "analysis/shear_pair_summary.hpp"
 #include "cli/args.hpp"
+#include "io/json.hpp"
 #include "lattice/fluid.hpp"
 #include "perf/bench.hpp"
 #include "perf/capsule_bench.hpp"
 #include "run/version.hpp"
 #include "rung.hpp"
+#include "run/run_record.hpp"
 #include "run/scene_run.hpp"
 #include "scene/duct_flow.hpp"
 #include "scene/scene.hpp"
@@ -37,12 +40,14 @@ commands:
              --capsules N [--faces F --a A]: cost of N capsules in a duct
              (default the paper's pair box 560x160x80, a = 16, 5120 faces)
   validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
-             rungs: fluid, membrane, capsule-shear
+             rungs: fluid, membrane, capsule-shear, shear-pair
   run        run a scene: run SCENE.toml [--out DIR] [--set section.key=value ...]
              or continue one: run --resume DIR (SIGINT/SIGTERM checkpoint and stop, exit 4)
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
+  analyse    post-process finished runs: analyse shear-pair|speed-accuracy --out DIR RUN_DIR...
+             [--reference CSV --reference-run NAME --reference-strain-max S]
   version    print the git commit and build
 )";
 
@@ -226,6 +231,41 @@ int demo(cli::Args& a) {
   return 0;
 }
 
+// Post-processing of finished runs (the figures' make targets call this).
+int analyse(cli::Args& a) {
+  analysis::ShearPairReference ref;
+  ref.csv = a.text("reference", "");
+  ref.run = a.text("reference-run", "");
+  ref.strain_max = a.number("reference-strain-max", ref.strain_max);
+  const std::string out = a.text("out", "");
+  auto args = a.positionals();
+  a.finish();
+  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair or speed-accuracy");
+  const std::string kind = args.front();
+  args.erase(args.begin());
+  if (out.empty()) throw std::invalid_argument("analyse " + kind + " needs --out DIR");
+  if (args.empty()) throw std::invalid_argument("analyse " + kind + " needs at least one run directory");
+  std::vector<run::RunRecord> runs;
+  for (const auto& dir : args) runs.push_back(run::loadRunRecord(dir));
+  std::filesystem::create_directories(out);
+  if (kind == "shear-pair") {
+    const auto s = analysis::summariseShearPairs(runs, ref);
+    io::writeTextAtomically(out + "/summary.json", s.json);
+    std::printf("shear-pair: %zu runs, %s -> %s/summary.json\n", runs.size(),
+                s.all_expected ? "every outcome as the paper reports" : "SOME OUTCOMES DIFFER FROM THE PAPER", out.c_str());
+    return 0;
+  }
+  if (kind == "speed-accuracy") {
+    if (ref.run.empty()) throw std::invalid_argument("analyse speed-accuracy needs --reference-run NAME");
+    const auto s = analysis::summariseSpeedAccuracy(runs, ref.run, ref);
+    io::writeTextAtomically(out + "/speed_accuracy.json", s.json);
+    io::writeTextAtomically(out + "/speed_accuracy.dat", s.table);
+    std::printf("speed-accuracy: %zu runs -> %s/speed_accuracy.json, speed_accuracy.dat\n", runs.size(), out.c_str());
+    return 0;
+  }
+  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair or speed-accuracy)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -241,6 +281,7 @@ int main(int argc, char** argv) {
     if (cmd == "duct" || cmd == "demo") return demo(args);
     if (cmd == "run") return runCommand(args);
     if (cmd == "check") return check(args);
+    if (cmd == "analyse") return analyse(args);
     if (cmd == "version") {
       args.finish();
       std::cout << "softpair " << run::gitCommit() << " (" << run::buildDescription() << ")\n";

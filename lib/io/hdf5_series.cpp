@@ -114,6 +114,8 @@ double Hdf5File::numberAttribute(const std::string& name) const {
   return v;
 }
 
+bool Hdf5File::hasAttribute(const std::string& name) const { return H5Aexists(id_, name.c_str()) > 0; }
+
 SeriesWriter::SeriesWriter(Hdf5File& file, const std::string& name, const std::vector<std::string>& columns)
     : file_(&file), group_("/series/" + name), columns_(columns) {
   if (columns_.empty()) fail("series " + name + " needs at least one column");

@@ -28,6 +28,7 @@ class Hdf5File {
   void setAttribute(const std::string& name, double value);
   std::string stringAttribute(const std::string& name) const;
   double numberAttribute(const std::string& name) const;
+  bool hasAttribute(const std::string& name) const;
   void flush();
   long long handle() const { return id_; }
   const std::string& path() const { return path_; }

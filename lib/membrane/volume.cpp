@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -98,6 +99,40 @@ TaylorDeformation taylorDeformation(const VolumeMoments& m, const Vec3& flowIn, 
   constexpr double pi = std::numbers::pi;
   if (ang > pi / 2) ang -= pi;
   if (ang <= -pi / 2) ang += pi;
+  t.inclination = ang;
+  return t;
+}
+
+TaylorDeformation profileDeformation(const std::vector<Vec3>& x, const std::vector<Face>& faces, const Vec3& centre,
+                                     const Vec3& flowIn, const Vec3& gradIn) {
+  const Vec3 flow = flowIn.normalized();
+  const Vec3 grad = (gradIn - gradIn.dot(flow) * flow).normalized();
+  const Vec3 normal = flow.cross(grad);
+  double rmax = 0, rmin = std::numeric_limits<double>::infinity(), ang = 0;
+  int crossings = 0;
+  for (const auto& f : faces)
+    for (int e = 0; e < 3; ++e) {
+      const Vec3& p = x[f[e]];
+      const Vec3& q = x[f[(e + 1) % 3]];
+      const double sp = (p - centre).dot(normal), sq = (q - centre).dot(normal);
+      if ((sp < 0) == (sq < 0)) continue;  // both on one side (an edge is seen from both faces: harmless)
+      const Vec3 c = p + (sp / (sp - sq)) * (q - p) - centre;
+      const double r = c.norm();
+      ++crossings;
+      rmin = std::min(rmin, r);
+      if (r > rmax) {
+        rmax = r;
+        ang = std::atan2(c.dot(grad), c.dot(flow));
+      }
+    }
+  if (crossings < 3) throw std::runtime_error("profileDeformation: the plane misses the membrane");
+  constexpr double pi = std::numbers::pi;
+  if (ang > pi / 2) ang -= pi;
+  if (ang <= -pi / 2) ang += pi;
+  TaylorDeformation t;
+  t.L = rmax;
+  t.B = rmin;
+  t.D = (rmax - rmin) / (rmax + rmin);
   t.inclination = ang;
   return t;
 }

@@ -52,6 +52,16 @@ struct TaylorDeformation {
 };
 TaylorDeformation taylorDeformation(const VolumeMoments& m, const Vec3& flow, const Vec3& gradient);
 
+// Taylor deformation of the membrane's trace in the plane through `centre`
+// spanned by `flow` and `gradient` (the profile boundary-integral studies such
+// as Ramanujan & Pozrikidis 1998 measure): the mesh edges that cross the plane
+// give the trace points; L and B are their largest and smallest distances from
+// `centre`, the inclination is the direction of the farthest point. Equals the
+// ellipsoid-based value for an ellipsoid; differs for non-ellipsoidal shapes.
+// Throws if fewer than 3 edges cross the plane.
+TaylorDeformation profileDeformation(const std::vector<Vec3>& x, const std::vector<Face>& faces, const Vec3& centre,
+                                     const Vec3& flow, const Vec3& gradient);
+
 // Volume penalty E = κV (V - V0)²/(2 V0) (pitfalls.md, "Volume"), with
 // F_i = -κV (V - V0)/V0 ∂V/∂x_i, ∂V/∂x_i = (1/6) Σ_{faces (i,j,k)} x_j × x_k.
 double volumePenaltyEnergy(const std::vector<Vec3>& x, const std::vector<Face>& faces, double V0,

@@ -35,7 +35,7 @@ boundary::Box buildBox(const scene::Scene& s, const scene::Derived& d) {
 
 const std::vector<std::string> kColumns = {"step",      "time",      "x",          "y",          "z",
                                            "vx_lu",     "vy_lu",     "vz_lu",      "D",          "inclination_deg",
-                                           "area_rel",  "volume_rel", "E_elastic", "E_bending"};
+                                           "area_rel",  "volume_rel", "E_elastic", "E_bending", "D_profile"};
 
 volatile std::sig_atomic_t g_stop = 0;
 constexpr double kMachHardLimit = 0.35;  // during a run (the scene check refuses a nominal Ma > 0.3)
@@ -181,6 +181,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
       const auto& cap = flow.capsules()[k];
       const auto m = membrane::volumeMoments(cap.positions(), cap.restMesh().faces);
       const auto td = membrane::taylorDeformation(m, flowDir, gradDir);
+      const auto tp = membrane::profileDeformation(cap.positions(), cap.restMesh().faces, m.centroid, flowDir, gradDir);
       const auto E = cap.energies();
       const double area = membrane::surfaceArea(cap.positions(), cap.restMesh().faces);
       const std::vector<double> row = {double(flow.time()), flow.time() / d.time_unit_steps,
@@ -188,7 +189,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
                                        (m.centroid[2] - cz) / s.a, flow.meanVelocity()[k][0],
                                        flow.meanVelocity()[k][1], flow.meanVelocity()[k][2], td.D,
                                        td.inclination * 180 / 3.141592653589793,
-                                       area / cap.restArea(), m.volume / cap.restVolume(), E.elastic, E.bending};
+                                       area / cap.restArea(), m.volume / cap.restVolume(), E.elastic, E.bending, tp.D};
       writers[k].append(row);
       for (std::size_t i = 0; i < row.size(); ++i) csv[k] << (i ? "," : "") << row[i];
       csv[k] << "\n";
@@ -249,7 +250,12 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   r.steps = flow.time();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.mlups = double(d.nodes[0]) * d.nodes[1] * d.nodes[2] * (r.steps - start) / r.wall_seconds / 1e6;
+  // A resumed run adds its time to what the earlier invocations spent.
+  double earlier = 0;
+  if (options.resume && file.hasAttribute("wall_seconds"))  // absent after a kill -9
+    earlier = file.numberAttribute(file.hasAttribute("wall_seconds_total") ? "wall_seconds_total" : "wall_seconds");
   file.setAttribute("wall_seconds", r.wall_seconds);
+  file.setAttribute("wall_seconds_total", earlier + r.wall_seconds);
   file.setAttribute("steps_done", double(r.steps));
   return r;
 }

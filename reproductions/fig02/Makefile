@@ -51,8 +51,10 @@ force:
 
 runs: $(DONE)
 
-# A run dir with a checkpoint but no `done` was interrupted: resume it.
-$(OUT)/%/done: $(SCENE) | $(SOFTPAIR)
+# A run dir with a checkpoint but no `done` was interrupted: resume it. A
+# finished run drops its checkpoint (tens of MB) and keeps `done`; the scene is
+# an order-only prerequisite, so a fresh clone's file times never trigger re-runs.
+$(OUT)/%/done: | $(SCENE) $(SOFTPAIR)
 	@variant=$(word 1,$(subst _re, ,$*)); re=$(word 2,$(subst _re, ,$*)); dir=$(OUT)/$*; \
 	if [ -f $$dir/checkpoint.bin ] && [ "$(FORCE)" != 1 ]; then \
 	  echo "resume $$dir"; $(THREADS) $(SOFTPAIR) run --resume $$dir > $$dir/log.txt 2>&1 || { tail -3 $$dir/log.txt; exit 1; }; \
@@ -60,7 +62,7 @@ $(OUT)/%/done: $(SCENE) | $(SOFTPAIR)
 	  rm -rf $$dir; mkdir -p $(OUT); echo "run $$dir"; \
 	  $(THREADS) $(SOFTPAIR) run $(SCENE) --out $$dir $(TIER) --set flow.Re_p=$$re $(VARIANT_$(word 1,$(subst _re, ,$*))) > $(OUT)/$*.log 2>&1 \
 	    || { tail -3 $(OUT)/$*.log; exit 1; }; mv $(OUT)/$*.log $$dir/log.txt; \
-	fi; touch $@
+	fi; rm -f $$dir/checkpoint.bin; touch $@
 
 $(OUT)/summary.json: $(DONE)
 	$(SOFTPAIR) analyse shear-pair --out $(OUT) --reference $(REFERENCE) --reference-run doddi_re0.75 \
@@ -71,7 +73,7 @@ plot: $(OUT)/summary.json
 	@echo "fig02 ($(RES)): $(OUT)/fig02a.png fig02b.png fig02_lateral.png summary.json"
 
 # Speed-accuracy study (issue 5, item 4): the Doddi & Bagchi case (Re_p = 0.75,
-# neo-Hookean with bending) at five resolutions and both precisions, one run at a
+# neo-Hookean with bending, their start) at five resolutions and both precisions, one run at a
 # time on 2 threads so that the wall times compare. The finest FP64 run is the reference.
 SPEED_OUT := $(ROOT)/data/results/fig02/speed_accuracy
 SPEED_A := 4 4.8 6.4 8 9.6
@@ -82,15 +84,15 @@ speed:
 	cd $(SPEED_OUT) && gnuplot $(CURDIR)/speed_accuracy.gp
 	@echo "speed-accuracy: $(SPEED_OUT)/speed_accuracy.png, speed_accuracy.json"
 
-$(SPEED_OUT)/%/done: $(SCENE) | $(SOFTPAIR)
+$(SPEED_OUT)/%/done: | $(SCENE) $(SOFTPAIR)
 	@a=$(patsubst a%,%,$(word 1,$(subst _, ,$*))); p=$(word 2,$(subst _, ,$*)); dir=$(SPEED_OUT)/$*; \
 	rm -rf $$dir; mkdir -p $(SPEED_OUT); echo "run $$dir"; \
 	OMP_NUM_THREADS=2 $(SOFTPAIR) run $(SCENE) --out $$dir --set numerics.a=$$a --set "numerics.precision=\"$$p\"" \
-	  $(call set_both,faces=1280) --set flow.Re_p=0.75 --set run.strain=20 > $(SPEED_OUT)/$*.log 2>&1 \
-	  || { tail -3 $(SPEED_OUT)/$*.log; exit 1; }; mv $(SPEED_OUT)/$*.log $$dir/log.txt; touch $@
+	  $(call set_both,faces=1280) $(VARIANT_doddi) --set flow.Re_p=0.75 --set run.strain=26 > $(SPEED_OUT)/$*.log 2>&1 \
+	  || { tail -3 $(SPEED_OUT)/$*.log; exit 1; }; mv $(SPEED_OUT)/$*.log $$dir/log.txt; rm -f $$dir/checkpoint.bin; touch $@
 
 $(SPEED_OUT)/speed_accuracy.json: $(foreach r,$(SPEED_RUNS),$(SPEED_OUT)/$(r)/done)
-	$(SOFTPAIR) analyse speed-accuracy --out $(SPEED_OUT) --reference-run a9.6_fp64 \
+	$(SOFTPAIR) analyse speed-accuracy --out $(SPEED_OUT) --reference-run a9.6_fp64 --reference $(REFERENCE) \
 	  $(foreach r,$(SPEED_RUNS),$(SPEED_OUT)/$(r))
 
 clean-tier:

@@ -114,6 +114,38 @@ TEST(Volume, EllipsoidAxesTaylorDeformationAndInclination) {
   }
 }
 
+// The trace of an icosphere-meshed ellipsoid in the x-z plane gives the exact
+// (L - B)/(L + B) up to the polyhedral approximation, and the inclination
+// follows a rotation about y.
+TEST(Volume, ProfileTaylorDeformationOfAnEllipsoid) {
+  const double a = 2.0;
+  const Vec3 s(1.5, 1.0, 0.7);
+  const double Dexact = (s.x() - s.z()) / (s.x() + s.z());
+  for (int k : {3, 4, 5}) {
+    const Mesh m = icosphere(k, a);
+    const auto x = affine(m.vertices, s.asDiagonal().toDenseMatrix());
+    // Unrotated, the icosphere has vertices on the axes: L and B are exact.
+    const auto t = profileDeformation(x, m.faces, Vec3::Zero(), Vec3::UnitX(), Vec3::UnitZ());
+    EXPECT_NEAR(t.D, Dexact, 1e-12);
+    EXPECT_NEAR(t.inclination, 0.0, 1e-12);
+    // The sphere's mesh turned before the stretch, then the ellipsoid turned
+    // back and on by 0.4 rad about -y: the extremes now fall between vertices.
+    const auto xs = affine(affine(m.vertices, rotation(0.3, Vec3(1, 2, 3).normalized())), s.asDiagonal().toDenseMatrix());
+    const auto tr = profileDeformation(affine(xs, rotation(0.4, -Vec3::UnitY())), m.faces, Vec3::Zero(), Vec3::UnitX(),
+                                       Vec3::UnitZ());
+    const double err = std::abs(tr.D - Dexact);
+    std::printf("[profile] %5d faces, rotated: D = %.6f (exact %.6f), inclination %.4f\n", m.numFaces(), tr.D, Dexact,
+                tr.inclination);
+    // The trace points lie on chords and are sampled at edge crossings: both
+    // errors are below 1e-3 of D from 1280 faces on (measured 2-6e-4), but not
+    // monotone in the refinement (where the extremes fall between crossings).
+    EXPECT_LT(err, 1e-3 * Dexact);
+    EXPECT_NEAR(tr.inclination, 0.4, 0.01);
+  }
+  const Mesh m = icosphere(3, a);
+  EXPECT_THROW(profileDeformation(m.vertices, m.faces, Vec3(0, 10, 0), Vec3::UnitX(), Vec3::UnitZ()), std::runtime_error);
+}
+
 TEST(VolumePenalty, ForcesAreExactGradientAndBalanced) {
   const double a = 5.0, kv = 3.0;
   const Mesh m = icosphere(3, a);

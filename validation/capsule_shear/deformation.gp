@@ -9,5 +9,5 @@ set xlabel "strain {/Symbol g}' t"
 set ylabel "D = (L - B)/(L + B)"
 set key bottom right
 set grid
-plot datafile using 2:6 with lines lw 2 title "SoftPair", \
+plot datafile using 2:9 with lines lw 2 title "SoftPair (column 9: D)", \
      reffile using 1:2 with points pt 6 ps 1 title "Ramanujan and Pozrikidis (1998)"
