@@ -111,10 +111,11 @@ int bench(cli::Args& a) {
   if (json) std::cout << r.toJson(cfg) << "\n";
   else
     std::printf("%ldx%ldx%ld %s %s, %d threads: %.1f MLUPS (median of %zu), triad %.1f GB/s, %g B/update -> "
-                "roofline %.1f MLUPS, fraction %.3f\n",
+                "roofline %.1f MLUPS, fraction %.3f; in-place update %.1f GB/s, fraction %.3f\n",
                 cfg.box.nodes[0], cfg.box.nodes[1], cfg.box.nodes[2], lattice::name(cfg.fluid.precision),
                 lattice::name(cfg.fluid.collision), r.threads, r.mlups_median, r.mlups.size(), r.bandwidth_gbs,
-                r.bytes_per_update, r.roofline_mlups, r.roofline_fraction);
+                r.bytes_per_update, r.roofline_mlups, r.roofline_fraction, r.bandwidth_update_gbs,
+                r.roofline_fraction_update);
   return 0;
 }
 

@@ -41,6 +41,11 @@ void triad(double* a, const double* b, const double* c, double s, std::size_t n)
   }
 }
 
+void updateInPlace(double* a, double s, double t, std::size_t n) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) a[i] = s * a[i] + t;
+}
+
 TriadProbe::TriadProbe(std::size_t working_set_bytes)
     : n_(std::max<std::size_t>(working_set_bytes / (3 * sizeof(double)), 1 << 16)) {
   auto alloc = [this] {
@@ -64,6 +69,16 @@ double TriadProbe::measureGBs() {
   volatile double sink = a_[n_ / 2];
   (void)sink;
   return double(bytes()) / s / 1e9;
+}
+
+double TriadProbe::measureUpdateGBs() {
+  const auto t0 = std::chrono::steady_clock::now();
+  // s < 1 and t > 0 keep the values bounded (no denormals however many passes).
+  for (double* p : {a_, b_, c_}) updateInPlace(p, 0.999, 1e-3, n_);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  volatile double sink = a_[n_ / 2] + b_[n_ / 3] + c_[n_ / 4];
+  (void)sink;
+  return 2.0 * double(bytes()) / s / 1e9;
 }
 
 BandwidthResult triadBandwidth(std::size_t working_set_bytes, int repetitions) {

@@ -25,6 +25,10 @@ class TriadProbe {
   TriadProbe(const TriadProbe&) = delete;
   TriadProbe& operator=(const TriadProbe&) = delete;
   double measureGBs();  // one timed triad pass
+  // One timed in-place update pass over the same arrays, x = s x + t: each line
+  // is read and written back (16 B per element, no write-allocate since the
+  // load brings the line in), the access pattern of the in-place AA kernel.
+  double measureUpdateGBs();
   std::size_t bytes() const { return 3 * n_ * sizeof(double); }
 
  private:
@@ -34,6 +38,8 @@ class TriadProbe {
 
 // Pure helper for the triad, exposed for tests: a[i] = b[i] + s * c[i].
 void triad(double* a, const double* b, const double* c, double s, std::size_t n);
+// In-place update a[i] = s * a[i] + t (ordinary stores), exposed for tests.
+void updateInPlace(double* a, double s, double t, std::size_t n);
 
 double median(std::vector<double> v);
 

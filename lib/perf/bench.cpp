@@ -26,7 +26,7 @@ BenchResult runBench(const BenchConfig& cfg) {
   fluid->run(2);  // warm-up (page faults, link lists)
   // Each repetition times the kernel and then the triad right after it, so a
   // drift of the shared machine's bandwidth hits both sides of the ratio.
-  std::vector<double> bw, fraction;
+  std::vector<double> bw, fraction, bw_update, fraction_update;
   for (int rep = 0; rep < std::max(cfg.repetitions, 1); ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
     fluid->run(r.steps);
@@ -38,7 +38,14 @@ BenchResult runBench(const BenchConfig& cfg) {
     r.mlups.push_back(mlups);
     bw.push_back(gbs);
     fraction.push_back(mlups * r.bytes_per_update / 1e3 / gbs);
+    std::vector<double> updates;
+    for (int k = 0; k < 3; ++k) updates.push_back(probe.measureUpdateGBs());
+    const double ugbs = *std::max_element(updates.begin(), updates.end());
+    bw_update.push_back(ugbs);
+    fraction_update.push_back(mlups * r.bytes_per_update / 1e3 / ugbs);
   }
+  r.bandwidth_update_gbs = median(bw_update);
+  r.roofline_fraction_update = median(fraction_update);
   r.mlups_median = median(r.mlups);
   r.mlups_best = *std::max_element(r.mlups.begin(), r.mlups.end());
   r.bandwidth_gbs = median(bw);
@@ -61,7 +68,9 @@ std::string BenchResult::toJson(const BenchConfig& cfg) const {
   o << "], \"bandwidth_gbs\": " << bandwidth_gbs << ", \"bandwidth_best_gbs\": " << bandwidth_best_gbs
     << ", \"bandwidth_method\": \"triad a=b+s*c, non-temporal stores, 24 B/element, best of 3 after each kernel repetition\""
     << ", \"bytes_per_update\": " << bytes_per_update << ", \"roofline_mlups\": " << roofline_mlups
-    << ", \"roofline_fraction\": " << roofline_fraction << ", \"git_commit\": \"" << run::gitCommit()
+    << ", \"roofline_fraction\": " << roofline_fraction << ", \"bandwidth_update_gbs\": " << bandwidth_update_gbs
+    << ", \"update_method\": \"in-place x = s x + t over the same arrays, ordinary stores, 16 B/element, best of 3 after each kernel repetition\""
+    << ", \"roofline_fraction_update\": " << roofline_fraction_update << ", \"git_commit\": \"" << run::gitCommit()
     << "\", \"build\": \"" << run::buildDescription() << "\"}";
   return o.str();
 }

@@ -27,6 +27,9 @@ struct BenchResult {
   double bytes_per_update = 0;
   double roofline_mlups = 0;      // bandwidth / bytes per update
   double roofline_fraction = 0;   // median over repetitions of (MLUPS x bytes) / triad bandwidth measured right after
+  // The same against the in-place update stream (the AA kernel's own access
+  // pattern: every line read and written back), measured right after as well.
+  double bandwidth_update_gbs = 0, roofline_fraction_update = 0;
   std::string toJson(const BenchConfig& cfg) const;
 };
 

@@ -19,6 +19,19 @@ TEST(Bandwidth, TriadComputesEveryElement) {
   }
 }
 
+TEST(Bandwidth, UpdateInPlaceComputesEveryElement) {
+  for (std::size_t n : {1ul, 7ul, 1001ul}) {
+    std::vector<double> a(n + 2, -1);
+    for (std::size_t i = 1; i <= n; ++i) a[i] = double(i);
+    updateInPlace(a.data() + 1, 0.5, 2.0, n);
+    EXPECT_EQ(a[0], -1);
+    for (std::size_t i = 1; i <= n; ++i) EXPECT_EQ(a[i], 0.5 * double(i) + 2.0);
+    EXPECT_EQ(a[n + 1], -1);
+  }
+  TriadProbe probe(8 << 20);
+  EXPECT_GT(probe.measureUpdateGBs(), 0.1);
+}
+
 TEST(Bandwidth, MedianOfOddAndEven) {
   EXPECT_EQ(median({3, 1, 2}), 2);
   EXPECT_EQ(median({4, 1, 3, 2}), 2.5);
