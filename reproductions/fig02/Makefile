@@ -39,7 +39,9 @@ RUNS := $(foreach v,$(VARIANTS),$(foreach r,$(RE_P),$(v)_re$(r))) doddi_re0.75
 DONE := $(foreach r,$(RUNS),$(OUT)/$(r)/done)
 
 # One thread per run under make -j, all cores otherwise (results are bitwise the same).
-THREADS := $(if $(filter -j%,$(MAKEFLAGS)),OMP_NUM_THREADS=1,)
+# GNU make before 4.4 shows -j only to recipes (MAKEFLAGS holds a jobserver
+# option or a "j" flag there), so the test runs in the recipe's shell.
+THREADS = $$(case " $$MAKEFLAGS" in *jobserver*|*" -j"*|*" "[a-zA-Z]*j*) echo OMP_NUM_THREADS=1;; esac)
 
 .PHONY: all runs plot speed force clean-tier
 all: plot
@@ -57,10 +59,10 @@ runs: $(DONE)
 $(OUT)/%/done: | $(SCENE) $(SOFTPAIR)
 	@variant=$(word 1,$(subst _re, ,$*)); re=$(word 2,$(subst _re, ,$*)); dir=$(OUT)/$*; \
 	if [ -f $$dir/checkpoint.bin ] && [ "$(FORCE)" != 1 ]; then \
-	  echo "resume $$dir"; $(THREADS) $(SOFTPAIR) run --resume $$dir > $$dir/log.txt 2>&1 || { tail -3 $$dir/log.txt; exit 1; }; \
+	  echo "resume $$dir"; env $(THREADS) $(SOFTPAIR) run --resume $$dir > $$dir/log.txt 2>&1 || { tail -3 $$dir/log.txt; exit 1; }; \
 	else \
 	  rm -rf $$dir; mkdir -p $(OUT); echo "run $$dir"; \
-	  $(THREADS) $(SOFTPAIR) run $(SCENE) --out $$dir $(TIER) --set flow.Re_p=$$re $(VARIANT_$(word 1,$(subst _re, ,$*))) > $(OUT)/$*.log 2>&1 \
+	  env $(THREADS) $(SOFTPAIR) run $(SCENE) --out $$dir $(TIER) --set flow.Re_p=$$re $(VARIANT_$(word 1,$(subst _re, ,$*))) > $(OUT)/$*.log 2>&1 \
 	    || { tail -3 $(OUT)/$*.log; exit 1; }; mv $(OUT)/$*.log $$dir/log.txt; \
 	fi; rm -f $$dir/checkpoint.bin; touch $@
 
@@ -73,10 +75,10 @@ plot: $(OUT)/summary.json
 	@echo "fig02 ($(RES)): $(OUT)/fig02a.png fig02b.png fig02_lateral.png summary.json"
 
 # Speed-accuracy study (issue 5, item 4): the Doddi & Bagchi case (Re_p = 0.75,
-# neo-Hookean with bending, their start) at five resolutions and both precisions, one run at a
+# neo-Hookean with bending, their start) at four resolutions and both precisions, one run at a
 # time on 2 threads so that the wall times compare. The finest FP64 run is the reference.
 SPEED_OUT := $(ROOT)/data/results/fig02/speed_accuracy
-SPEED_A := 4 4.8 6.4 8 9.6
+SPEED_A := 4 4.8 6.4 8
 SPEED_RUNS := $(foreach a,$(SPEED_A),$(foreach p,fp64 fp32,a$(a)_$(p)))
 # Sub-make with -j1: timed runs never share the cores.
 speed:
@@ -92,7 +94,7 @@ $(SPEED_OUT)/%/done: | $(SCENE) $(SOFTPAIR)
 	  || { tail -3 $(SPEED_OUT)/$*.log; exit 1; }; mv $(SPEED_OUT)/$*.log $$dir/log.txt; rm -f $$dir/checkpoint.bin; touch $@
 
 $(SPEED_OUT)/speed_accuracy.json: $(foreach r,$(SPEED_RUNS),$(SPEED_OUT)/$(r)/done)
-	$(SOFTPAIR) analyse speed-accuracy --out $(SPEED_OUT) --reference-run a9.6_fp64 --reference $(REFERENCE) \
+	$(SOFTPAIR) analyse speed-accuracy --out $(SPEED_OUT) --reference-run a8_fp64 --reference $(REFERENCE) \
 	  $(foreach r,$(SPEED_RUNS),$(SPEED_OUT)/$(r))
 
 clean-tier:
