@@ -21,7 +21,7 @@ std::string name(PairOutcome o);
 struct PairAnalysis {
   PairOutcome outcome = PairOutcome::Undecided;
   double min_abs_dx = 0, strain_at_min = 0;  // closest approach along the flow
-  double window_end = 0;      // strain where |dx| first reaches box_x/2 (images then are nearer) or the last sample
+  double window_end = 0;      // strain where |dx| first reaches max(box_x/2, |dx(0)|) (images then are nearer) or the last sample
   double final_dx = 0, final_dz = 0;  // separations (capsule 1 - capsule 0) at window_end
   double max_abs_z = 0;       // largest lateral displacement |z| of either capsule in the window
   bool swapped = false;       // dz changed sign: the capsules swapped lateral sides
@@ -29,8 +29,9 @@ struct PairAnalysis {
 
 // dx = x1 - x0 keeps its sign in a reversing trajectory and changes it in a
 // passing one. Passing: dx changes sign within the window. Reversing: it does
-// not, and after the closest approach |dx| grows back to at least |dx(0)|.
-// Otherwise (still approaching when the data end) Undecided.
+// not, and after the closest approach |dx| has recovered at least half of the
+// approach (|dx| >= min + (|dx(0)| - min)/2). Otherwise (still approaching, or
+// barely turned, when the data end) Undecided.
 PairAnalysis analysePair(const PairTrajectory& t);
 
 }  // namespace softpair::analysis

@@ -113,7 +113,7 @@ ShearPairSummary summariseShearPairs(const std::vector<run::RunRecord>& runs, co
   struct Key {
     double re;
     std::string law;
-    double kappa_b, max_abs_z, final_dz;
+    double kappa_b, start_dx, max_abs_z, final_dz;
   };
   std::vector<Key> keys;
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -124,7 +124,7 @@ ShearPairSummary summariseShearPairs(const std::vector<run::RunRecord>& runs, co
     const bool ok = r.failure.empty() && p.outcome == expected;
     out.all_expected = out.all_expected && ok;
     const auto& c = r.scene.capsules.at(0);
-    keys.push_back({r.scene.reynolds, lawName(c), c.kappa_b, p.max_abs_z, p.final_dz});
+    keys.push_back({r.scene.reynolds, lawName(c), c.kappa_b, t.x[1].front() - t.x[0].front(), p.max_abs_z, p.final_dz});
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", \"Re_p\": " << jsonNumber(r.scene.reynolds)
       << ", \"law\": " << jsonString(lawName(c)) << ", \"Ca\": " << jsonNumber(c.softness)
       << ", \"kappa_b\": " << jsonNumber(c.kappa_b) << ", \"kappa_alpha\": " << (c.law == membrane::LawKind::Skalak ? jsonNumber(c.kappa_alpha) : "null")
@@ -162,7 +162,7 @@ ShearPairSummary summariseShearPairs(const std::vector<run::RunRecord>& runs, co
   for (const auto& s : keys) {
     if (s.law != "skalak") continue;
     for (const auto& n : keys)
-      if (n.law == "neo-hookean" && n.re == s.re && n.kappa_b == s.kappa_b) {
+      if (n.law == "neo-hookean" && n.re == s.re && n.kappa_b == s.kappa_b && n.start_dx == s.start_dx) {
         o << (first ? "\n  " : ",\n  ") << "{\"Re_p\": " << jsonNumber(s.re) << ", \"kappa_b\": " << jsonNumber(s.kappa_b)
           << ", \"max_abs_z_skalak\": " << jsonNumber(s.max_abs_z) << ", \"max_abs_z_neo_hookean\": "
           << jsonNumber(n.max_abs_z) << ", \"ratio\": " << jsonNumber(s.max_abs_z / n.max_abs_z)

@@ -42,7 +42,7 @@ do for [term in "pngcairo pdfcairo"] {
   set xlabel "strain {/Symbol g}' t"
   set ylabel "y_c / (2a)"
   set key inside top right
-  plot "< tr ',' ' ' < ".ref using 1:2 with points pt 4 ps 1.5 lc rgb "black" title "Doddi & Bagchi (2008), digitised", \
+  plot "< tr ',' ' ' < ".ref using 1:2 with points pt 4 ps 1.5 lc rgb "black" title "Doddi and Bagchi (2008), digitised", \
        "doddi_re0.75/lateral.dat" using 1:2 with lines lw 2 lc rgb colour(4) title "SoftPair, their start (±4a, ±0.2a)", \
        run("nh", 4) using 1:($5/2) with lines lw 2 dt 2 lc rgb colour(4) title "SoftPair, Table 1 start (±2a, ±0.1a)"
 

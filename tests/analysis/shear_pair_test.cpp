@@ -48,6 +48,17 @@ TEST(ShearPair, ClassifiesAReversingTrajectory) {
   EXPECT_NEAR(p.strain_at_min, 6.0, 1e-12);
 }
 
+// A start farther apart than half the box (the digitised Doddi & Bagchi
+// configuration, dx0 = -8a in 12.5a): the window runs until |dx| is back at 8a.
+TEST(ShearPair, AStartBeyondHalfTheBoxKeepsItsWindow) {
+  const auto t = mirrored(301, [](double s) { return -(2.5 + 0.01 * (s - 12) * (s - 12)); },
+                          [](double s) { return 0.2 - 0.02 * s; });
+  const PairAnalysis p = analysePair(t);
+  EXPECT_EQ(p.outcome, PairOutcome::Reversing);
+  EXPECT_NEAR(p.min_abs_dx, 5.0, 1e-12);
+  EXPECT_NEAR(p.window_end, 24.0, 0.1 + 1e-12);
+}
+
 // Still approaching when the data end: neither outcome may be claimed.
 TEST(ShearPair, AnUnfinishedApproachIsUndecided) {
   const auto t = mirrored(31, [](double s) { return -2.0 + 0.01 * s; }, [](double) { return 0.1; });
