@@ -35,7 +35,7 @@ set_tests_properties(validate_shear_pair_quick PROPERTIES TIMEOUT 1800)
 add_test(NAME run_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 600)
 add_test(NAME scene_shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/shipped_scenes.sh $<TARGET_FILE:softpair>
-         ${CMAKE_SOURCE_DIR}/data/scenes)
+         ${CMAKE_SOURCE_DIR}/data/scenes ${CMAKE_SOURCE_DIR}/reproductions/fig02/scenes)
 add_test(NAME run_failure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/failure.sh $<TARGET_FILE:softpair>)
 add_test(NAME io_xdmf_demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/xdmf_demo.sh $<TARGET_FILE:softpair>
          ${CMAKE_SOURCE_DIR}/data/scenes/demo_capsule_shear.toml)

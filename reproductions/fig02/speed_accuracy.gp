@@ -15,7 +15,7 @@ do for [term in "pngcairo pdfcairo"] {
   plot "speed_accuracy.dat" index 0 using 2:($3 > 0 ? $3 : 1/0) with linespoints pt 7 lw 2 title "FP64", \
        "" index 0 using 2:($3 > 0 ? $3 : 1/0):(sprintf("a = %g", $1)) with labels offset 0,1 notitle, \
        "" index 1 using 2:3 with linespoints pt 5 lw 2 dt 2 title "FP32"
-  set ylabel "RMS of y_c/(2a) - Doddi & Bagchi (2008)"
+  set ylabel "RMS of y_c/(2a) - Doddi and Bagchi (2008)"
   plot "speed_accuracy.dat" index 0 using 2:4 with linespoints pt 7 lw 2 title "FP64", \
        "" index 0 using 2:4:(sprintf("a = %g", $1)) with labels offset 0,1 notitle, \
        "" index 1 using 2:4 with linespoints pt 5 lw 2 dt 2 title "FP32"
