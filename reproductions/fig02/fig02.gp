@@ -1,7 +1,7 @@
 # Fig. 2 of Owen & Krueger (2022): trajectories of a capsule pair in shear.
 # Run in the tier's results directory (the Makefile does): reads <run>/trajectory.dat,
 # doddi_re0.75/lateral.dat and the digitised Doddi & Bagchi curve; writes
-# fig02a, fig02b and fig02_lateral as PNG and PDF.
+# fig02a, fig02b and fig02_lateral as PNG and SVG.
 if (!exists("res")) res = "default"
 ref = "../../../reference/shear_pair/doddi_bagchi_2008_fig8c_re3.csv"
 re = "0.125 0.375 0.575 0.75"
@@ -14,9 +14,9 @@ set ylabel "z / a"
 set grid
 set key outside right top
 
-do for [term in "pngcairo pdfcairo"] {
-  ext = term eq "pngcairo" ? "png" : "pdf"
-  if (ext eq "png") { set terminal pngcairo size 1100,520 enhanced font ",11" } else { set terminal pdfcairo size 8in,3.8in enhanced font ",9" }
+do for [term in "pngcairo svg"] {
+  ext = term eq "pngcairo" ? "png" : "svg"
+  if (ext eq "png") { set terminal pngcairo size 1100,520 enhanced font ",11" } else { set terminal svg size 1100,520 enhanced font "Helvetica,11" }
 
   set output "fig02a.".ext
   set title "Fig. 2(a): neo-Hookean pair, solid: {/Symbol k}_b = 0.00287, dashed: {/Symbol k}_b = 0 (tier ".res.")"

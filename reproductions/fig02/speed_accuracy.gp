@@ -6,9 +6,9 @@ set logscale xy
 set grid
 set xlabel "wall time [s], 2 threads"
 set key top right
-do for [term in "pngcairo pdfcairo"] {
-  ext = term eq "pngcairo" ? "png" : "pdf"
-  if (ext eq "png") { set terminal pngcairo size 1000,480 enhanced font ",11" } else { set terminal pdfcairo size 7in,3.4in enhanced font ",9" }
+do for [term in "pngcairo svg"] {
+  ext = term eq "pngcairo" ? "png" : "svg"
+  if (ext eq "png") { set terminal pngcairo size 1000,480 enhanced font ",11" } else { set terminal svg size 1000,480 enhanced font "Helvetica,11" }
   set output "speed_accuracy.".ext
   set multiplot layout 1,2 title "Capsule pair in shear, Re_p = 0.75: speed against accuracy"
   set ylabel "RMS of z_c/a - finest FP64 run"
