@@ -1,7 +1,7 @@
 # Fig. 2: a capsule pair in wall-bounded shear (paper §3.1, Table 1).
 #   make              runs what is missing for the tier, then post-processes and plots
 #   make -j2          independent runs side by side (one OpenMP thread each)
-#   make RES=quick    tier: quick (CI, minutes) | default (2 cores, ~1/2 h) | paper (a = 14.4, 180^3)
+#   make RES=quick    tier: quick (CI, minutes) | default (2 cores, ~3/4 h) | fine (a = 8) | paper (a = 14.4, 180^3)
 #   make FORCE=1      re-runs every scene of the tier (otherwise finished runs are reused)
 #   make speed        the speed-accuracy study (sequential runs, 2 threads each, timed)
 # Results: data/results/fig02/<tier>/ (runs, summary.json, figures).
@@ -18,10 +18,12 @@ ifeq ($(RES),quick)
   TIER := --set numerics.a=4.8 --set capsule.0.faces=1280 --set capsule.1.faces=1280 --set run.strain=24
 else ifeq ($(RES),default)
   TIER := --set numerics.a=6.4 --set capsule.0.faces=1280 --set capsule.1.faces=1280
+else ifeq ($(RES),fine)
+  TIER := --set numerics.a=8 --set capsule.0.faces=1280 --set capsule.1.faces=1280
 else ifeq ($(RES),paper)
   TIER :=
 else
-  $(error RES must be quick, default or paper, not '$(RES)')
+  $(error RES must be quick, default, fine or paper, not '$(RES)')
 endif
 
 RE_P := 0.125 0.375 0.575 0.75
