@@ -191,13 +191,8 @@ SpeedAccuracy summariseSpeedAccuracy(const std::vector<run::RunRecord>& runs, co
     const auto& r = runs[i];
     const PairTrajectory t = pairTrajectory(r);
     const Curve c = lateralCurve(t, 1.0);
-    Curve ref_in_range;
-    for (std::size_t j = 0; j < reference.x.size(); ++j)
-      if (reference.x[j] <= c.x.back()) {
-        ref_in_range.x.push_back(reference.x[j]);
-        ref_in_range.y.push_back(reference.y[j]);
-      }
-    const double err = rmsDifference(c, ref_in_range, ref_in_range.x.back());
+    // rmsDifference skips the reference samples outside this run's strain range.
+    const double err = rmsDifference(c, reference, c.x.back());
     const double updates = double(r.derived.nodes[0]) * r.derived.nodes[1] * r.derived.nodes[2] * r.steps;
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", " << provenance(r)
       << ", \"node_updates\": " << jsonNumber(updates) << ", \"mlups\": " << jsonNumber(updates / r.wall_seconds / 1e6)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/curve.hpp"
 #include "membrane/capsule.hpp"
 #include "membrane/mesh.hpp"
 #include "membrane/volume.hpp"
@@ -95,20 +96,7 @@ ShearResult runShear(const ShearCase& sc) {
 }
 
 // Last value of a digitised curve (its steady state).
-double referenceSteady(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read reference data " + file);
-  std::string line;
-  double last = std::nan("");
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    double x, y;
-    char comma;
-    if (ls >> x >> comma >> y) last = y;
-  }
-  return last;
-}
+double referenceSteady(const std::string& file) { return analysis::readCurveCsv(file).y.back(); }
 
 
 }  // namespace
