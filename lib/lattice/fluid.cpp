@@ -84,7 +84,7 @@ struct WallLink {
 template <class S>
 class FluidT final : public Fluid {
   static constexpr int L = 64 / sizeof(S);
-  static constexpr int kPrefetchBlocks = 4;  // blocks ahead (~5 KB for FP64)
+  static constexpr int kPrefetchBlocks = 8;  // blocks ahead (~10 KB)
   typedef S V __attribute__((vector_size(64)));
   using M = std::conditional_t<sizeof(S) == 8, std::int64_t, std::int32_t>;
   typedef M VM __attribute__((vector_size(64)));
@@ -491,6 +491,7 @@ class FluidT final : public Fluid {
     const S om_p = omega_p_, om_m = omega_m_;
     const VM last_mask = last_mask_;
     const bool last_partial = last_partial_;
+    const bool x_periodic = box_.axes[0].kind == AxisKind::Periodic;
 #pragma omp parallel for schedule(static)
     for (long z = 0; z < nz_; ++z) {
       for (long y = 0; y < ny_; ++y) {
@@ -545,11 +546,43 @@ class FluidT final : public Fluid {
           [&]<int... I>(std::integer_sequence<int, I...>) { (write.template operator()<I>(), ...); }(
               std::make_integer_sequence<int, Q>{});
         }
+        if (x_periodic) xPeriodicRowEnd<Even>(pops + row, y, z);
       }
     }
   }
 
+  // Periodic x, fused into the sweep at the end of each row while its first
+  // and last blocks are still in cache. The links through an x face only (the
+  // others are in periodic_ or wall_): a halo slot (j, h) and its image
+  // (j, wrap(h)) lie in the same row. After the even sweep of row (y, z):
+  // halo <- image in that row. In the odd sweep, row (y, z) has just written
+  // its outgoing c_x != 0 populations into the x-halo lanes of rows
+  // (y + c_y, z + c_z); image <- halo there. Those image slots belong to halo
+  // nodes, so no other row touches them during the sweep.
+  template <bool Even>
+  SOFTPAIR_INLINE void xPeriodicRowEnd(S* row, long y, long z) const {
+    auto link = [&]<int J>() {
+      constexpr int cx = c[J][0];
+      if constexpr (cx != 0) {
+        const long h = (cx < 0 ? x_halo_lo_ : x_halo_hi_) + J * L, i = (cx < 0 ? x_image_lo_ : x_image_hi_) + J * L;
+        if constexpr (Even) row[h] = row[i];
+        else {
+          const long ty = y + c[J][1], tz = z + c[J][2];
+          if (ty < 0 || ty >= ny_ || tz < 0 || tz >= nz_) return;  // through an edge: a link in periodic_ or wall_
+          S* const t = row + c[J][1] * row_ + c[J][2] * plane_;
+          t[i] = t[h];
+        }
+      }
+    };
+    [&]<int... I>(std::integer_sequence<int, I...>) { (link.template operator()<I>(), ...); }(
+        std::make_integer_sequence<int, Q>{});
+  }
+
   void buildLinks() {
+    x_halo_lo_ = slot(0, -1, 0, 0) - rowBase(0, 0);
+    x_image_lo_ = slot(0, nx_ - 1, 0, 0) - rowBase(0, 0);
+    x_halo_hi_ = slot(0, nx_, 0, 0) - rowBase(0, 0);
+    x_image_hi_ = slot(0, 0, 0, 0) - rowBase(0, 0);
     const long n3[3] = {nx_, ny_, nz_};
     for (long z = 0; z < nz_; ++z)
       for (long y = 0; y < ny_; ++y)
@@ -560,11 +593,12 @@ class FluidT final : public Fluid {
             long h[3];
             bool outside = false, wall = false;
             Vec3 uw{0, 0, 0};
-            int crossed_walls = 0;
+            int crossed_walls = 0, crossed_periodic = 0;
             for (int a = 0; a < 3; ++a) {
               h[a] = p[a] + c[j][a];
               if (h[a] >= 0 && h[a] < n3[a]) continue;
               outside = true;
+              if (box_.axes[a].kind == AxisKind::Periodic) ++crossed_periodic;
               if (box_.axes[a].kind == AxisKind::Walls) {
                 wall = true;
                 const auto& v = h[a] < 0 ? box_.axes[a].low_wall_velocity : box_.axes[a].high_wall_velocity;
@@ -580,7 +614,7 @@ class FluidT final : public Fluid {
               for (int b = 0; b < 3; ++b) cu += c[j][b] * uw[b] / crossed_walls;
               wall_.push_back({halo, std::uint32_t(slot(opposite(j), x, y, z)), std::uint8_t(j),
                                S(-2.0 * w[j] * cu / cs2)});
-            } else {
+            } else if (crossed_periodic > 1) {  // through an edge or corner (one face: faceCopies, xPeriodicRowEnd)
               long im[3];
               for (int a = 0; a < 3; ++a) im[a] = (h[a] + n3[a]) % n3[a];
               periodic_.push_back({halo, std::uint32_t(slot(j, im[0], im[1], im[2]))});
@@ -589,11 +623,44 @@ class FluidT final : public Fluid {
         }
   }
 
+  // Periodic links through one y or z face, copied line by line (x faces are
+  // handled inside the sweep, see xPeriodicRowEnd): a halo slot (j, h)
+  // holds the value of slot (j, wrap(h)), so the halo face is a translated copy
+  // of the opposite fluid face, for the 5 directions that cross it. Whole lines
+  // (all lanes, halo and padding included) and whole faces are copied: slots
+  // that get a wrong value this way are either read by no fluid node (their
+  // owner lies outside the box) or belong to a link through an edge, a corner
+  // or a wall, which is applied afterwards and overwrites them. fill: halo <-
+  // image (after even steps); otherwise image <- halo (after odd steps).
+  void faceCopies(bool fill) {
+    S* const p = pops_.data;
+    auto copyLines = [&](long dst_row, long src_row, int axis, int sign) {
+      if (!fill) std::swap(dst_row, src_row);
+      for (long b = 0; b < blocks_per_row_; ++b)
+        for (int j = 1; j < Q; ++j)
+          if (c[j][axis] == sign)
+            std::memcpy(p + dst_row + b * (Q * L) + j * L, p + src_row + b * (Q * L) + j * L, sizeof(S) * L);
+    };
+    if (box_.axes[2].kind == AxisKind::Periodic)
+#pragma omp parallel for schedule(static)
+      for (long y = 0; y < ny_; ++y) {
+        copyLines(rowBase(y, -1), rowBase(y, nz_ - 1), 2, -1);
+        copyLines(rowBase(y, nz_), rowBase(y, 0), 2, +1);
+      }
+    if (box_.axes[1].kind == AxisKind::Periodic)
+#pragma omp parallel for schedule(static)
+      for (long z = 0; z < nz_; ++z) {
+        copyLines(rowBase(-1, z), rowBase(ny_ - 1, z), 1, -1);
+        copyLines(rowBase(ny_, z), rowBase(0, z), 1, +1);
+      }
+  }
+
   // After an even step the outgoing populations sit in their node's swapped
   // slots; put into each halo slot the population that the odd step will read.
   void fillHaloAfterEven() {
     S* p = pops_.data;
     const long np = long(periodic_.size()), nw = long(wall_.size());
+    faceCopies(true);
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < np; ++k) p[periodic_[k].halo] = p[periodic_[k].image];
 #pragma omp parallel for schedule(static)
@@ -605,6 +672,7 @@ class FluidT final : public Fluid {
   void returnHaloAfterOdd() {
     S* p = pops_.data;
     const long np = long(periodic_.size()), nw = long(wall_.size());
+    faceCopies(false);
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < np; ++k) p[periodic_[k].image] = p[periodic_[k].halo];
 #pragma omp parallel for schedule(static)
@@ -620,6 +688,7 @@ class FluidT final : public Fluid {
   ForceMode mode_;
   VM last_mask_{};
   bool last_partial_ = false;
+  long x_halo_lo_ = 0, x_image_lo_ = 0, x_halo_hi_ = 0, x_image_hi_ = 0;  // lane offsets in a row
   std::vector<PeriodicLink> periodic_;
   std::vector<WallLink<S>> wall_;
 };

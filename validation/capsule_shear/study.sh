@@ -18,9 +18,12 @@ declare -A cases=(
   [sk_ca0.0125_a6_1280_re0.05]="--set numerics.a=6 --set 'capsule.0.law=\"skalak\"' --set capsule.0.kappa_alpha=2.0 --set capsule.0.Ca=0.0125 --set run.strain=6.0"
   [sk_ca0.0125_a8_5120_re0.05]="--set numerics.a=8 --set capsule.0.faces=5120 --set 'capsule.0.law=\"skalak\"' --set capsule.0.kappa_alpha=2.0 --set capsule.0.Ca=0.0125 --set run.strain=6.0"
   [nh_ca0.05_a10_5120_re0.05]="--set numerics.a=10 --set capsule.0.faces=5120"
+  [nh_ca0.05_a12_5120_re0.05]="--set numerics.a=12 --set capsule.0.faces=5120"
+  [nh_ca0.05_a8_20480_re0.05]="--set numerics.a=8 --set capsule.0.faces=20480"
 )
 order=(nh_ca0.05_a6_1280_re0.05 nh_ca0.05_a6_1280_re0.01 nh_ca0.05_a6_5120_re0.05 sk_ca0.0125_a6_1280_re0.05
-       sk_ca0.0125_a8_5120_re0.05 nh_ca0.05_a10_5120_re0.05)
+       sk_ca0.0125_a8_5120_re0.05 nh_ca0.05_a10_5120_re0.05
+       nh_ca0.05_a12_5120_re0.05 nh_ca0.05_a8_20480_re0.05)
 [ $# -gt 0 ] && order=("$@")
 mkdir -p "$out"
 for c in "${order[@]}"; do
