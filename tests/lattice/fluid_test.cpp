@@ -84,12 +84,23 @@ struct Reference {
   }
 };
 
-boundary::Box mixedBox(long nx = 7) {
+// Axis combinations the halo code treats differently: periodic x with walls in
+// y and z (the duct), all periodic (face copies plus edge and corner links),
+// and walls in x with periodic y between moving z walls.
+enum class BoxKind { Duct, Periodic, WallsXPeriodicY };
+
+boundary::Box mixedBox(long nx = 7, BoxKind kind = BoxKind::Duct) {
   boundary::Box b = boundary::periodicBox(nx, 6, 5);
-  b.axes[1].kind = boundary::AxisKind::Walls;
+  if (kind == BoxKind::Periodic) return b;
   b.axes[2].kind = boundary::AxisKind::Walls;
   b.axes[2].low_wall_velocity = {0.01, -0.005, 0};
   b.axes[2].high_wall_velocity = {-0.02, 0, 0};
+  if (kind == BoxKind::WallsXPeriodicY) {
+    b.axes[0].kind = boundary::AxisKind::Walls;
+    b.axes[0].low_wall_velocity = {0, 0.01, 0.003};
+    return b;
+  }
+  b.axes[1].kind = boundary::AxisKind::Walls;
   b.axes[1].high_wall_velocity = {0.0, 0, 0.01};
   return b;
 }
@@ -101,18 +112,18 @@ void waveState(long x, long y, long z, double& rho, Vec3& u) {
 
 // x lengths chosen against the vector blocks (8 lanes FP64, 16 FP32): a single
 // partial block, exactly one or two full blocks, full blocks plus a partial one.
-using RefParam = std::tuple<CollisionKind, bool, long, Precision>;
+using RefParam = std::tuple<CollisionKind, bool, long, Precision, BoxKind>;
 class FluidVsReference : public ::testing::TestWithParam<RefParam> {};
 
 TEST_P(FluidVsReference, MatchesTwoArrayPullAfterOddAndEvenSteps) {
-  const auto [collision, with_field, nx, precision] = GetParam();
+  const auto [collision, with_field, nx, precision, kind] = GetParam();
   FluidParams p;
   p.tau = 0.7;
   p.collision = collision;
   p.precision = precision;
   p.body_force = {1e-4, 0, -2e-5};
   p.force_field = with_field;
-  const auto box = mixedBox(nx);
+  const auto box = mixedBox(nx, kind);
   const long ny = 6, nz = 5;
   auto fluid = Fluid::create(box, p);
   fluid->initialise(waveState);
@@ -156,11 +167,15 @@ TEST_P(FluidVsReference, MatchesTwoArrayPullAfterOddAndEvenSteps) {
 INSTANTIATE_TEST_SUITE_P(Fp64, FluidVsReference,
                          ::testing::Combine(::testing::Values(CollisionKind::BGK, CollisionKind::TRT),
                                             ::testing::Bool(), ::testing::Values(1L, 7L, 8L, 16L, 19L),
-                                            ::testing::Values(Precision::FP64)));
+                                            ::testing::Values(Precision::FP64),
+                                            ::testing::Values(BoxKind::Duct, BoxKind::Periodic,
+                                                              BoxKind::WallsXPeriodicY)));
 INSTANTIATE_TEST_SUITE_P(Fp32, FluidVsReference,
                          ::testing::Combine(::testing::Values(CollisionKind::BGK, CollisionKind::TRT),
                                             ::testing::Bool(), ::testing::Values(7L, 16L, 35L),
-                                            ::testing::Values(Precision::FP32)));
+                                            ::testing::Values(Precision::FP32),
+                                            ::testing::Values(BoxKind::Duct, BoxKind::Periodic,
+                                                              BoxKind::WallsXPeriodicY)));
 
 // One test body over both precisions (ESPResSo style).
 class FluidPrecision : public ::testing::TestWithParam<Precision> {};
