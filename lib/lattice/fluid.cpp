@@ -170,38 +170,55 @@ class FluidT final : public Fluid {
     out.resize(std::size_t(size[0] * size[1] * size[2]));
     if (needed && needed->size() != out.size()) throw std::invalid_argument("velocityBox: mask size mismatch");
     const bool odd = time_ % 2 == 1;
-    const Vec3 body{double(body_[0]), double(body_[1]), double(body_[2])};
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < size[2]; ++k)
       for (long j = 0; j < size[1]; ++j) {
         const long y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
-        // Row of each population at the current time (after an even step it
-        // sits in the upstream neighbour's row, in the opposite slot).
-        long rb[Q];
-        for (int q = 0; q < Q; ++q)
-          rb[q] = (odd ? rowBase(y - c[q][1], z - c[q][2]) + opposite(q) * L : rowBase(y, z) + q * L);
-        const long frow = (z + 1) * fplane_ + (y + 1) * frow_;
         const std::size_t row_out = std::size_t((k * size[1] + j) * size[0]);
+        // A whole vector block's velocities at once (the sweep's own loads and
+        // moments), kept while the box row stays in that block.
+        alignas(64) S ux[L], uy[L], uz[L];
+        long have = -1;
         for (long i = 0; i < size[0]; ++i) {
           if (needed && !(*needed)[row_out + i]) continue;
-          const long x = wrap(lo[0] + i, 0);
-          double rho = 1, jx = 0, jy = 0, jz = 0;
-          for (int q = 0; q < Q; ++q) {
-            const long px = (odd ? x - c[q][0] : x) + L;
-            const double g = double(pops_.data[rb[q] + (px / L) * (Q * L) + px % L]);
-            rho += g;
-            jx += c[q][0] * g;
-            jy += c[q][1] * g;
-            jz += c[q][2] * g;
+          const long px = wrap(lo[0] + i, 0) + L, b = px / L, lane = px % L;
+          if (b != have) {
+            if (odd) blockVelocity<true>(y, z, b, ux, uy, uz);
+            else blockVelocity<false>(y, z, b, ux, uy, uz);
+            have = b;
           }
-          Vec3 F = body;
-          if (params_.force_field) {
-            const long px = x + L, f0 = frow + (px / L) * (3 * L) + px % L;
-            for (int a = 0; a < 3; ++a) F[a] += double(force_.data[f0 + a * L]);
-          }
-          out[row_out + i] = {(jx + 0.5 * F[0]) / rho, (jy + 0.5 * F[1]) / rho, (jz + 0.5 * F[2]) / rho};
+          out[row_out + i] = {double(ux[lane]), double(uy[lane]), double(uz[lane])};
         }
       }
+  }
+
+  // Velocity u = (sum g c + F/2)/rho of the L nodes of block b in row (y, z),
+  // in the storage precision as in the sweep. AfterEven: the populations sit,
+  // swapped, in the upstream neighbours' slots (read as the odd sweep reads).
+  template <bool AfterEven>
+  void blockVelocity(long y, long z, long b, S* ux, S* uy, S* uz) const {
+    const S* const blk = pops_.data + rowBase(y, z) + b * (Q * L);
+    V g[Q];
+    auto read = [&]<int I>() {
+      if constexpr (!AfterEven) g[I] = load(blk + I * L);
+      else g[I] = loadShifted<-c[I][0]>(blk - (c[I][1] * row_ + c[I][2] * plane_) + opposite(I) * L);
+    };
+    [&]<int... I>(std::integer_sequence<int, I...>) { (read.template operator()<I>(), ...); }(
+        std::make_integer_sequence<int, Q>{});
+    V Fx{}, Fy{}, Fz{};
+    Fx += body_[0];
+    Fy += body_[1];
+    Fz += body_[2];
+    if (params_.force_field) {
+      const S* fb = force_.data + (z + 1) * fplane_ + (y + 1) * frow_ + b * (3 * L);
+      Fx += load(fb);
+      Fy += load(fb + L);
+      Fz += load(fb + 2 * L);
+    }
+    const auto m = moments(g, Fx, Fy, Fz);  // Moments<V> (spelt out, the typedef would lose its vector attribute)
+    store(ux, m.ux);
+    store(uy, m.uy);
+    store(uz, m.uz);
   }
 
   void clearForceBox(const std::array<long, 3>& lo, const std::array<long, 3>& size) override {

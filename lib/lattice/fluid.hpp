@@ -69,7 +69,9 @@ class Fluid {
   // Velocities of the nodes of an index box [lo, lo + size) in one call
   // (x fastest), for the immersed boundary; with `needed`, only where it is
   // non-zero (others are left unset). Periodic axes wrap; the box must lie
-  // inside the fluid on wall axes.
+  // inside the fluid on wall axes. Computed a vector block at a time in the
+  // storage precision, as the sweep computes its moments (equal to
+  // velocity() to that precision's round-off).
   virtual void velocityBox(const std::array<long, 3>& lo, const std::array<long, 3>& size, std::vector<Vec3>& out,
                            const std::vector<char>* needed = nullptr) const = 0;
   // Zeroes the force field on an index box (cheaper than clearForceField()

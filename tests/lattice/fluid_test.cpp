@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -206,6 +207,48 @@ TEST_P(FluidPrecision, SameBitsForOneAndTwoThreads) {
   omp_set_num_threads(2);
   ASSERT_EQ(out[0].size(), out[1].size());
   EXPECT_EQ(0, std::memcmp(out[0].data(), out[1].data(), out[0].size() * sizeof(double)));
+}
+
+// velocityBox() computes whole vector blocks in the storage precision (the
+// sweep's moments); velocity() sums one node in FP64. They agree to the storage
+// precision's round-off, after odd and even steps, with a force field, across
+// the periodic x wrap (box starting at x = -3) and up to the walls; a mask
+// leaves the other entries untouched.
+TEST_P(FluidPrecision, VelocityBoxMatchesNodeVelocity) {
+  FluidParams p;
+  p.tau = 0.7;
+  p.precision = GetParam();
+  p.body_force = {2e-5, 0, -1e-5};
+  p.force_field = true;
+  const long nx = 19, ny = 6, nz = 5;
+  auto f = Fluid::create(mixedBox(nx), p);
+  f->initialise(waveState);
+  f->addForce(3, 2, 1, {1e-3, 2e-3, -1e-3});
+  f->addForce(18, 0, 4, {-2e-3, 1e-3, 5e-4});
+  // Velocities ~2e-2: FP64 round-off ~1e-17; FP32 storage epsilon 6e-8 on
+  // populations ~1e-2, summed over 19 (tolerance 1e-7 absolute).
+  const double tol = p.precision == Precision::FP64 ? 1e-15 : 1e-7;
+  const std::array<long, 3> lo{-3, 0, 1}, size{nx + 5, ny, nz - 1};
+  for (int s = 0; s < 2; ++s) {
+    f->step();
+    std::vector<Vec3> box;
+    f->velocityBox(lo, size, box);
+    std::vector<char> needed(box.size(), 0);
+    for (std::size_t n = 0; n < needed.size(); n += 3) needed[n] = 1;
+    std::vector<Vec3> masked(box.size(), Vec3{7, 7, 7});
+    f->velocityBox(lo, size, masked, &needed);
+    for (long k = 0; k < size[2]; ++k)
+      for (long j = 0; j < size[1]; ++j)
+        for (long i = 0; i < size[0]; ++i) {
+          const std::size_t n = std::size_t((k * size[1] + j) * size[0] + i);
+          const auto u = f->velocity(((lo[0] + i) % nx + nx) % nx, lo[1] + j, lo[2] + k);
+          for (int a = 0; a < 3; ++a) {
+            ASSERT_NEAR(box[n][a], u[a], tol) << "step " << s << " box node " << i << "," << j << "," << k;
+            if (needed[n]) ASSERT_EQ(masked[n][a], box[n][a]);
+            else ASSERT_EQ(masked[n][a], 7.0);
+          }
+        }
+  }
 }
 
 TEST_P(FluidPrecision, RestStateStaysAtRest) {
