@@ -20,10 +20,13 @@ declare -A cases=(
   [nh_ca0.05_a10_5120_re0.05]="--set numerics.a=10 --set capsule.0.faces=5120"
   [nh_ca0.05_a12_5120_re0.05]="--set numerics.a=12 --set capsule.0.faces=5120"
   [nh_ca0.05_a8_20480_re0.05]="--set numerics.a=8 --set capsule.0.faces=20480"
+  [nh_ca0.05_a6_1280_re0.05_k2pt]="--set numerics.a=6 --set 'numerics.kernel=\"2pt\"'"
+  [nh_ca0.05_a6_1280_re0.05_k4pt]="--set numerics.a=6 --set 'numerics.kernel=\"4pt\"'"
 )
 order=(nh_ca0.05_a6_1280_re0.05 nh_ca0.05_a6_1280_re0.01 nh_ca0.05_a6_5120_re0.05 sk_ca0.0125_a6_1280_re0.05
        sk_ca0.0125_a8_5120_re0.05 nh_ca0.05_a10_5120_re0.05
-       nh_ca0.05_a12_5120_re0.05 nh_ca0.05_a8_20480_re0.05)
+       nh_ca0.05_a12_5120_re0.05 nh_ca0.05_a8_20480_re0.05 nh_ca0.05_a6_1280_re0.05_k2pt
+       nh_ca0.05_a6_1280_re0.05_k4pt)
 [ $# -gt 0 ] && order=("$@")
 mkdir -p "$out"
 for c in "${order[@]}"; do
