@@ -631,6 +631,9 @@ class FluidT final : public Fluid {
               for (int b = 0; b < 3; ++b) cu += c[j][b] * uw[b] / crossed_walls;
               wall_.push_back({halo, std::uint32_t(slot(opposite(j), x, y, z)), std::uint8_t(j),
                                S(-2.0 * w[j] * cu / cs2)});
+              // Through one y or z wall (and maybe periodic axes): wallFaces().
+              const bool face = crossed_walls == 1 && (h[0] >= 0 && h[0] < n3[0] ? true : box_.axes[0].kind == AxisKind::Periodic);
+              if (!face) wall_rest_.push_back(wall_.back());
             } else if (crossed_periodic > 1) {  // through an edge or corner (one face: faceCopies, xPeriodicRowEnd)
               long im[3];
               for (int a = 0; a < 3; ++a) im[a] = (h[a] + n3[a]) % n3[a];
@@ -672,28 +675,79 @@ class FluidT final : public Fluid {
       }
   }
 
+  // Bounce-back through one y or z wall, line by line: the halo slot (j, p + c_j)
+  // of a wall-adjacent fluid node p holds f_opp(j)(p) plus the moving-wall term.
+  // Along x the halo line is the fluid line shifted by c_jx lanes (the odd
+  // sweep's shifted loads); the other wall-normal axis may be periodic (the
+  // halo row then lies in its halo plane). Lanes a fluid node does not own get
+  // harmless values (see faceCopies); links through an edge of two walls, or
+  // through an x wall, stay in wall_rest_ and are applied afterwards.
+  // fill: halo <- fluid (after even steps); otherwise fluid <- halo.
+  void wallFaces(bool fill) {
+    S* const p = pops_.data;
+    const long n3[3] = {nx_, ny_, nz_};
+    for (int A = 1; A <= 2; ++A) {
+      if (box_.axes[A].kind != AxisKind::Walls) continue;
+      const int B = 3 - A;
+      for (int side = -1; side <= 1; side += 2) {
+        const long layer = side < 0 ? 0 : n3[A] - 1;
+        const auto& uw = side < 0 ? box_.axes[A].low_wall_velocity : box_.axes[A].high_wall_velocity;
+        for (int j = 1; j < Q; ++j) {
+          if (c[j][A] != side) continue;
+          const S corr = S(-2.0 * w[j] * (c[j][0] * uw[0] + c[j][1] * uw[1] + c[j][2] * uw[2]) / cs2);
+          const bool b_walls = box_.axes[B].kind == AxisKind::Walls;
+          const int cx = c[j][0];
+#pragma omp parallel for schedule(static)
+          for (long t = 0; t < n3[B]; ++t) {
+            if (b_walls && (t + c[j][B] < 0 || t + c[j][B] >= n3[B])) continue;  // an edge: wall_rest_
+            const long y = A == 1 ? layer : t, z = A == 1 ? t : layer;
+            S* const fluid = p + rowBase(y, z) + opposite(j) * L;
+            S* const halo = p + rowBase(y + c[j][1], z + c[j][2]) + j * L;
+            if (fill) {
+              // halo lane x + c_jx <- fluid lane x, for x in [0, nx): blocks 0..last+1 as needed
+              const long b0 = cx < 0 ? 0 : 1, b1 = cx > 0 ? fluid_blocks_ + 1 : fluid_blocks_;
+              for (long b = b0; b <= b1; ++b) {
+                const S* src = fluid + b * (Q * L);
+                const V v = cx < 0 ? loadShifted<1>(src) : cx > 0 ? loadShifted<-1>(src) : load(src);
+                store(halo + b * (Q * L), v + corr);
+              }
+            } else {
+              for (long b = 1; b <= fluid_blocks_; ++b) {
+                const S* src = halo + b * (Q * L);
+                const V v = cx < 0 ? loadShifted<-1>(src) : cx > 0 ? loadShifted<1>(src) : load(src);
+                store(fluid + b * (Q * L), v + corr);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+
   // After an even step the outgoing populations sit in their node's swapped
   // slots; put into each halo slot the population that the odd step will read.
   void fillHaloAfterEven() {
     S* p = pops_.data;
-    const long np = long(periodic_.size()), nw = long(wall_.size());
+    const long np = long(periodic_.size()), nw = long(wall_rest_.size());
     faceCopies(true);
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < np; ++k) p[periodic_[k].halo] = p[periodic_[k].image];
+    wallFaces(true);
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < nw; ++k) p[wall_[k].halo] = p[wall_[k].fluid] + wall_[k].correction;
+    for (long k = 0; k < nw; ++k) p[wall_rest_[k].halo] = p[wall_rest_[k].fluid] + wall_rest_[k].correction;
   }
 
   // After an odd step the halo holds what streamed out of the box; hand it to
   // the periodic image or bounce it back into the node it came from.
   void returnHaloAfterOdd() {
     S* p = pops_.data;
-    const long np = long(periodic_.size()), nw = long(wall_.size());
+    const long np = long(periodic_.size()), nw = long(wall_rest_.size());
     faceCopies(false);
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < np; ++k) p[periodic_[k].image] = p[periodic_[k].halo];
+    wallFaces(false);
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < nw; ++k) p[wall_[k].fluid] = p[wall_[k].halo] + wall_[k].correction;
+    for (long k = 0; k < nw; ++k) p[wall_rest_[k].fluid] = p[wall_rest_[k].halo] + wall_rest_[k].correction;
   }
 
   const long nx_, ny_, nz_;
@@ -707,7 +761,8 @@ class FluidT final : public Fluid {
   bool last_partial_ = false;
   long x_halo_lo_ = 0, x_image_lo_ = 0, x_halo_hi_ = 0, x_image_hi_ = 0;  // lane offsets in a row
   std::vector<PeriodicLink> periodic_;
-  std::vector<WallLink<S>> wall_;
+  std::vector<WallLink<S>> wall_;       // every wall link (momentum exchange)
+  std::vector<WallLink<S>> wall_rest_;  // those wallFaces() does not cover
 };
 
 }  // namespace

@@ -87,8 +87,9 @@ struct Reference {
 
 // Axis combinations the halo code treats differently: periodic x with walls in
 // y and z (the duct), all periodic (face copies plus edge and corner links),
-// and walls in x with periodic y between moving z walls.
-enum class BoxKind { Duct, Periodic, WallsXPeriodicY };
+// walls in x with periodic y between moving z walls, and the shear box
+// (periodic x and y, moving z walls).
+enum class BoxKind { Duct, Periodic, WallsXPeriodicY, Shear };
 
 boundary::Box mixedBox(long nx = 7, BoxKind kind = BoxKind::Duct) {
   boundary::Box b = boundary::periodicBox(nx, 6, 5);
@@ -96,6 +97,7 @@ boundary::Box mixedBox(long nx = 7, BoxKind kind = BoxKind::Duct) {
   b.axes[2].kind = boundary::AxisKind::Walls;
   b.axes[2].low_wall_velocity = {0.01, -0.005, 0};
   b.axes[2].high_wall_velocity = {-0.02, 0, 0};
+  if (kind == BoxKind::Shear) return b;
   if (kind == BoxKind::WallsXPeriodicY) {
     b.axes[0].kind = boundary::AxisKind::Walls;
     b.axes[0].low_wall_velocity = {0, 0.01, 0.003};
@@ -170,13 +172,13 @@ INSTANTIATE_TEST_SUITE_P(Fp64, FluidVsReference,
                                             ::testing::Bool(), ::testing::Values(1L, 7L, 8L, 16L, 19L),
                                             ::testing::Values(Precision::FP64),
                                             ::testing::Values(BoxKind::Duct, BoxKind::Periodic,
-                                                              BoxKind::WallsXPeriodicY)));
+                                                              BoxKind::WallsXPeriodicY, BoxKind::Shear)));
 INSTANTIATE_TEST_SUITE_P(Fp32, FluidVsReference,
                          ::testing::Combine(::testing::Values(CollisionKind::BGK, CollisionKind::TRT),
                                             ::testing::Bool(), ::testing::Values(7L, 16L, 35L),
                                             ::testing::Values(Precision::FP32),
                                             ::testing::Values(BoxKind::Duct, BoxKind::Periodic,
-                                                              BoxKind::WallsXPeriodicY)));
+                                                              BoxKind::WallsXPeriodicY, BoxKind::Shear)));
 
 // One test body over both precisions (ESPResSo style).
 class FluidPrecision : public ::testing::TestWithParam<Precision> {};
