@@ -225,6 +225,7 @@ class FluidT final : public Fluid {
     if (!params_.force_field) throw std::logic_error("fluid has no force field");
     checkBox(lo, size);
     const bool inside_x = lo[0] >= 0 && lo[0] + size[0] <= nx_;
+#pragma omp parallel for schedule(static) if (injective(size))
     for (long k = 0; k < size[2]; ++k)
       for (long j = 0; j < size[1]; ++j) {
         const long y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
@@ -247,8 +248,11 @@ class FluidT final : public Fluid {
     if (!params_.force_field) throw std::logic_error("fluid has no force field");
     checkBox(lo, size);
     if (force.size() != std::size_t(size[0] * size[1] * size[2])) throw std::invalid_argument("addForceBox: size mismatch");
-    // Serial: on a periodic axis a box wider than the domain maps two box nodes
-    // onto one lattice node, and the order of those adds must not depend on threads.
+    // On a periodic axis a box wider than the domain maps two box nodes onto
+    // one lattice node, and the order of those adds must not depend on
+    // threads: such boxes are added serially, others by planes in parallel
+    // (every lattice node then gets at most one add: the same bits).
+#pragma omp parallel for schedule(static) if (injective(size))
     for (long k = 0; k < size[2]; ++k)
       for (long j = 0; j < size[1]; ++j)
         for (long i = 0; i < size[0]; ++i) {
@@ -359,6 +363,10 @@ class FluidT final : public Fluid {
     if (i < 0 && i >= -n) return i + n;
     if (i >= n && i < 2 * n) return i - n;
     return ((i % n) + n) % n;
+  }
+  // A node box no wider than the domain on any axis maps onto distinct nodes.
+  bool injective(const std::array<long, 3>& size) const {
+    return size[0] <= nx_ && size[1] <= ny_ && size[2] <= nz_;
   }
   void checkBox(const std::array<long, 3>& lo, const std::array<long, 3>& size) const {
     for (int a = 0; a < 3; ++a) {
