@@ -5,8 +5,24 @@
 # Each case is one scene run (data/scenes/capsule_shear_reduced.toml + --set),
 # kept with its provenance under data/results/capsule_shear/study/<case>/.
 # usage: validation/capsule_shear/study.sh [SOFTPAIR] [CASE...]   (default: all cases, in order)
+#        validation/capsule_shear/study.sh --table   (markdown table of the finished cases)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
+if [ "${1:-}" = "--table" ]; then
+  # Steady values: means over the last 20 % of the strain (as the rung); D from the inertia
+  # ellipsoid (column D), D_profile from the trace in the shear plane; smallest volume ratio.
+  echo "| case | strain | D | D_profile | inclination (deg) | min V/V0 | wall (s) | threads |"
+  echo "|---|---|---|---|---|---|---|---|"
+  for d in "$root"/data/results/capsule_shear/study/*/; do
+    [ -f "$d/done" ] || continue
+    c=$(basename "$d")
+    wall=$(/usr/bin/python3 -c "import h5py,sys; a=h5py.File(sys.argv[1]).attrs; print('%.0f %d' % (a['wall_seconds_total'] if 'wall_seconds_total' in a else a['wall_seconds'], a['threads']))" "$d/series.h5" 2>/dev/null || echo "- -")
+    awk -F, -v c="$c" -v w="$wall" '!/^#/ { n++; t[n]=$2; D[n]=$9; P[n]=$15; I[n]=$10; V[n]=$12; if ($2 > tmax) tmax = $2 }
+      END { vmin = 1; for (i = 1; i <= n; i++) { if (t[i] >= 0.8 * tmax) { s += D[i]; p += P[i]; a += I[i]; k++ } if (V[i] < vmin) vmin = V[i] }
+            split(w, ww, " "); printf "| %s | %.1f | %.4f | %.4f | %.1f | %.5f | %s | %s |\n", c, tmax, s / k, p / k, a / k, vmin, ww[1], ww[2] }' "$d/capsule0.csv"
+  done
+  exit 0
+fi
 softpair=${1:-$root/build/softpair}
 shift || true
 scene=$root/data/scenes/capsule_shear_reduced.toml
@@ -22,18 +38,26 @@ declare -A cases=(
   [nh_ca0.05_a8_20480_re0.05]="--set numerics.a=8 --set capsule.0.faces=20480"
   [nh_ca0.05_a6_1280_re0.05_k2pt]="--set numerics.a=6 --set 'numerics.kernel=\"2pt\"'"
   [nh_ca0.05_a6_1280_re0.05_k4pt]="--set numerics.a=6 --set 'numerics.kernel=\"4pt\"'"
+  [nh_ca0.05_a8_5120_re0.05_fp32]="--set numerics.a=8 --set capsule.0.faces=5120 --set 'numerics.precision=\"fp32\"'"
+  [nh_ca0.05_a16_5120_re0.05_fp32]="--set numerics.a=16 --set capsule.0.faces=5120 --set 'numerics.precision=\"fp32\"'"
 )
 order=(nh_ca0.05_a6_1280_re0.05 nh_ca0.05_a6_1280_re0.01 nh_ca0.05_a6_5120_re0.05 sk_ca0.0125_a6_1280_re0.05
        sk_ca0.0125_a8_5120_re0.05 nh_ca0.05_a10_5120_re0.05
        nh_ca0.05_a12_5120_re0.05 nh_ca0.05_a8_20480_re0.05 nh_ca0.05_a6_1280_re0.05_k2pt
-       nh_ca0.05_a6_1280_re0.05_k4pt)
+       nh_ca0.05_a6_1280_re0.05_k4pt nh_ca0.05_a8_5120_re0.05_fp32 nh_ca0.05_a16_5120_re0.05_fp32)
 [ $# -gt 0 ] && order=("$@")
 mkdir -p "$out"
 for c in "${order[@]}"; do
   [ -n "${cases[$c]+x}" ] || { echo "unknown case $c" >&2; exit 2; }
   if [ -f "$out/$c/done" ]; then echo "have $c"; continue; fi
-  rm -rf "$out/$c"
-  echo "run $c"
-  eval "\"$softpair\" run \"$scene\" --out \"$out/$c\" ${cases[$c]}" > "$out/$c.log" 2>&1 || { tail -3 "$out/$c.log"; exit 1; }
+  if [ -f "$out/$c/checkpoint.bin" ]; then
+    # An interrupted run (SIGTERM writes a checkpoint): continue it, same bits as uninterrupted.
+    echo "resume $c"
+    "$softpair" run --resume "$out/$c" >> "$out/$c.log" 2>&1 || { tail -3 "$out/$c.log"; exit 1; }
+  else
+    rm -rf "$out/$c"
+    echo "run $c"
+    eval "\"$softpair\" run \"$scene\" --out \"$out/$c\" ${cases[$c]}" > "$out/$c.log" 2>&1 || { tail -3 "$out/$c.log"; exit 1; }
+  fi
   mv "$out/$c.log" "$out/$c/log.txt"; rm -f "$out/$c/checkpoint.bin"; touch "$out/$c/done"
 done
