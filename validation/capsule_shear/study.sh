@@ -40,13 +40,14 @@ declare -A cases=(
   [nh_ca0.05_a6_1280_re0.05_k4pt]="--set numerics.a=6 --set 'numerics.kernel=\"4pt\"'"
   [nh_ca0.05_a8_5120_re0.05]="--set numerics.a=8 --set capsule.0.faces=5120"
   [nh_ca0.05_a8_5120_re0.05_fp32]="--set numerics.a=8 --set capsule.0.faces=5120 --set 'numerics.precision=\"fp32\"'"
+  [nh_ca0.1_a12_5120_re0.05]="--set numerics.a=12 --set capsule.0.faces=5120 --set capsule.0.Ca=0.1"
   [nh_ca0.05_a16_5120_re0.05_fp32]="--set numerics.a=16 --set capsule.0.faces=5120 --set 'numerics.precision=\"fp32\"'"
 )
 order=(nh_ca0.05_a6_1280_re0.05 nh_ca0.05_a6_1280_re0.01 nh_ca0.05_a6_5120_re0.05 sk_ca0.0125_a6_1280_re0.05
        sk_ca0.0125_a8_5120_re0.05 nh_ca0.05_a10_5120_re0.05
        nh_ca0.05_a12_5120_re0.05 nh_ca0.05_a8_20480_re0.05 nh_ca0.05_a6_1280_re0.05_k2pt
        nh_ca0.05_a6_1280_re0.05_k4pt nh_ca0.05_a8_5120_re0.05 nh_ca0.05_a8_5120_re0.05_fp32
-       nh_ca0.05_a16_5120_re0.05_fp32)
+       nh_ca0.05_a16_5120_re0.05_fp32 nh_ca0.1_a12_5120_re0.05)
 [ $# -gt 0 ] && order=("$@")
 mkdir -p "$out"
 for c in "${order[@]}"; do
