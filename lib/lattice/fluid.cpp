@@ -1,5 +1,6 @@
 #include "lattice/fluid.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -121,12 +122,18 @@ class FluidT final : public Fluid {
   void step() override {
     const bool even = (time_ % 2) == 0;
     const bool trt = params_.collision == CollisionKind::TRT;
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
     switch (mode_) {
       case ForceMode::None: dispatch<ForceMode::None>(even, trt); break;
       case ForceMode::Uniform: dispatch<ForceMode::Uniform>(even, trt); break;
       case ForceMode::Field: dispatch<ForceMode::Field>(even, trt); break;
     }
+    const auto t1 = Clock::now();
     if (even) fillHaloAfterEven(); else returnHaloAfterOdd();
+    const auto t2 = Clock::now();
+    (even ? phase_seconds_.even_sweep : phase_seconds_.odd_sweep) += std::chrono::duration<double>(t1 - t0).count();
+    phase_seconds_.halo += std::chrono::duration<double>(t2 - t1).count();
     ++time_;
   }
 

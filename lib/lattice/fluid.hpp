@@ -109,11 +109,19 @@ class Fluid {
   // written once each, plus the force field if present.
   virtual double bytesPerUpdate() const = 0;
 
+  // Wall-clock seconds spent so far in the even sweeps, the odd sweeps and
+  // the halo passes (for softpair bench's breakdown; two clock reads a step).
+  struct PhaseSeconds {
+    double even_sweep = 0, odd_sweep = 0, halo = 0;
+  };
+  const PhaseSeconds& phaseSeconds() const { return phase_seconds_; }
+
  protected:
   Fluid(const boundary::Box& b, const FluidParams& p) : box_(b), params_(p) {}
   boundary::Box box_;
   FluidParams params_;
   long time_ = 0;
+  PhaseSeconds phase_seconds_;
 };
 
 }  // namespace softpair::lattice

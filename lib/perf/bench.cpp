@@ -27,6 +27,7 @@ BenchResult runBench(const BenchConfig& cfg) {
   // Each repetition times the kernel and then the triad right after it, so a
   // drift of the shared machine's bandwidth hits both sides of the ratio.
   std::vector<double> bw, fraction, bw_update, fraction_update;
+  const auto phases0 = fluid->phaseSeconds();
   for (int rep = 0; rep < std::max(cfg.repetitions, 1); ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
     fluid->run(r.steps);
@@ -43,6 +44,15 @@ BenchResult runBench(const BenchConfig& cfg) {
     const double ugbs = *std::max_element(updates.begin(), updates.end());
     bw_update.push_back(ugbs);
     fraction_update.push_back(mlups * r.bytes_per_update / 1e3 / ugbs);
+  }
+  {
+    const auto p1 = fluid->phaseSeconds();
+    const double even = p1.even_sweep - phases0.even_sweep, odd = p1.odd_sweep - phases0.odd_sweep,
+                 halo = p1.halo - phases0.halo;
+    const double sweeps = double(r.nodes) * (r.steps / 2) * std::max(cfg.repetitions, 1) / 1e6;  // per parity
+    r.even_sweep_mlups = even > 0 ? sweeps / even : 0;
+    r.odd_sweep_mlups = odd > 0 ? sweeps / odd : 0;
+    r.halo_fraction = halo / (even + odd + halo);
   }
   r.bandwidth_update_gbs = median(bw_update);
   r.roofline_fraction_update = median(fraction_update);
@@ -70,7 +80,9 @@ std::string BenchResult::toJson(const BenchConfig& cfg) const {
     << ", \"bytes_per_update\": " << bytes_per_update << ", \"roofline_mlups\": " << roofline_mlups
     << ", \"roofline_fraction\": " << roofline_fraction << ", \"bandwidth_update_gbs\": " << bandwidth_update_gbs
     << ", \"update_method\": \"in-place x = s x + t over the same arrays, ordinary stores, 16 B/element, best of 3 after each kernel repetition\""
-    << ", \"roofline_fraction_update\": " << roofline_fraction_update << ", \"git_commit\": \"" << run::gitCommit()
+    << ", \"roofline_fraction_update\": " << roofline_fraction_update
+    << ", \"even_sweep_mlups\": " << even_sweep_mlups << ", \"odd_sweep_mlups\": " << odd_sweep_mlups
+    << ", \"halo_fraction\": " << halo_fraction << ", \"git_commit\": \"" << run::gitCommit()
     << "\", \"build\": \"" << run::buildDescription() << "\"}";
   return o.str();
 }

@@ -30,6 +30,9 @@ struct BenchResult {
   // The same against the in-place update stream (the AA kernel's own access
   // pattern: every line read and written back), measured right after as well.
   double bandwidth_update_gbs = 0, roofline_fraction_update = 0;
+  // Breakdown over all timed repetitions: each sweep alone as MLUPS, and the
+  // halo passes' share of the step time.
+  double even_sweep_mlups = 0, odd_sweep_mlups = 0, halo_fraction = 0;
   std::string toJson(const BenchConfig& cfg) const;
 };
 
