@@ -647,7 +647,7 @@ class FluidT final : public Fluid {
               wall_.push_back({halo, std::uint32_t(slot(opposite(j), x, y, z)), std::uint8_t(j),
                                S(-2.0 * w[j] * cu / cs2)});
               // Through one y or z wall (and maybe periodic axes): wallFaces().
-              const bool face = crossed_walls == 1 && (h[0] >= 0 && h[0] < n3[0] ? true : box_.axes[0].kind == AxisKind::Periodic);
+              const bool face = crossed_walls == 1 && ((h[0] >= 0 && h[0] < n3[0]) || box_.axes[0].kind == AxisKind::Periodic);
               if (!face) wall_rest_.push_back(wall_.back());
             } else if (crossed_periodic > 1) {  // through an edge or corner (one face: faceCopies, xPeriodicRowEnd)
               long im[3];
