@@ -2,7 +2,6 @@
 # reader sees the whole library in one place.
 add_library(softpair_lib STATIC
   lattice/fluid.cpp
-  lattice/layout.cpp
   boundary/box.cpp
   coupling/immersed_boundary.cpp
   coupling/kernels.cpp

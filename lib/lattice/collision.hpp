@@ -19,8 +19,10 @@ namespace softpair::lattice {
 
 #if defined(__GNUC__)
 #define SOFTPAIR_INLINE inline __attribute__((always_inline))
+#define SOFTPAIR_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define SOFTPAIR_INLINE inline
+#define SOFTPAIR_INLINE_LAMBDA
 #endif
 
 enum class CollisionKind { BGK, TRT };
@@ -73,6 +75,7 @@ using ScalarOf = typename detail::ScalarOf<R>::type;
 template <class R>
 struct Moments {
   R rho, ux, uy, uz;  // density and Guo half-force velocity
+  R drho;             // rho - 1, summed from the shifted populations (exact where 1 + drho would round)
 };
 
 template <class R>
@@ -88,7 +91,7 @@ SOFTPAIR_INLINE Moments<R> moments(const R* g, R fx, R fy, R fz) {
   const R jz = (g[5] - g[6]) + (g[11] - g[12]) - (g[13] - g[14]) + (g[15] - g[16]) - (g[17] - g[18]);
   const R rho = S(1) + drho;
   const R inv = S(1) / rho;
-  return {rho, (jx + S(0.5) * fx) * inv, (jy + S(0.5) * fy) * inv, (jz + S(0.5) * fz) * inv};
+  return {rho, (jx + S(0.5) * fx) * inv, (jy + S(0.5) * fy) * inv, (jz + S(0.5) * fz) * inv, drho};
 }
 
 // Shifted equilibrium g_i^eq = f_i^eq - w_i, second order in u.
@@ -102,6 +105,15 @@ SOFTPAIR_INLINE R equilibriumShifted(int i, R rho, R ux, R uy, R uz) {
 // One BGK (Trt = false) or TRT collision with Guo forcing, in place on
 // g[0..18], working on opposite pairs (k, k+1). For BGK both rates are
 // omega_p; for TRT omega_m relaxes the odd (antisymmetric) part.
+//
+// The sums are regrouped so that a pair costs 12 vector operations (BGK) in
+// place of 21: the fluid sweep is bound by arithmetic as much as by memory on
+// 2-core hosts (data/bench/README.md, session 5). With t = omega rho (c.u) and
+// cF = c.F, the even and odd parts of omega g^eq + (1 - omega/2) S are
+//   P = w [omega base - 3 s uF] + 4.5 w (c.u) (t + 2 s cF),  M = 3 w (t + s cF),
+// base = (rho - 1) - 1.5 rho u.u, s = 1 - omega/2 (the terms of
+// equilibriumShifted and of the Guo source, Guo et al. 2002 eq. 20), and
+// g_k <- (1 - omega) g_k + P + M, g_k+1 <- (1 - omega) g_k+1 + P - M.
 template <bool Trt, class R>
 SOFTPAIR_INLINE void collide(R* g, R fx, R fy, R fz, ScalarOf<R> omega_p, ScalarOf<R> omega_m) {
   using S = ScalarOf<R>;
@@ -109,27 +121,30 @@ SOFTPAIR_INLINE void collide(R* g, R fx, R fy, R fz, ScalarOf<R> omega_p, Scalar
   const R uu = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
   const R uF = m.ux * fx + m.uy * fy + m.uz * fz;
   const S sp = S(1) - S(0.5) * omega_p, sm = S(1) - S(0.5) * omega_m;
-  const R base = (m.rho - S(1)) - S(1.5) * m.rho * uu;  // equilibrium terms even in c
-  g[0] = g[0] - omega_p * (g[0] - S(w[0]) * base) + (sp * S(w[0]) * S(-3)) * uF;
+  const R base = m.drho - S(1.5) * m.rho * uu;  // equilibrium terms even in c
+  const R b0 = omega_p * base - (S(3) * sp) * uF;  // omega w base + s w (-3 uF), per unit weight
+  const R b_axis = S(w[1]) * b0, b_diag = S(w[7]) * b0;
+  const R orho_p = omega_p * m.rho, orho_m = omega_m * m.rho;
+  const S keep_p = S(1) - omega_p;
+  g[0] = keep_p * g[0] + S(w[0]) * b0;
   detail::forPairs(
-      [&]<int K>() {
+      [&]<int K>() SOFTPAIR_INLINE_LAMBDA {
+        constexpr S wk = S(w[K]);
         const R cu = detail::cdot<K>(m.ux, m.uy, m.uz);
         const R cF = detail::cdot<K>(fx, fy, fz);
-        constexpr S wk = S(w[K]);
-        const R eq_p = wk * (base + S(4.5) * m.rho * cu * cu);
-        const R eq_m = (wk * S(3)) * (m.rho * cu);
-        const R src_p = wk * (S(9) * cu * cF - S(3) * uF);
-        const R src_m = (wk * S(3)) * cF;
+        const R t = orho_p * cu;
+        const R p = (K < 7 ? b_axis : b_diag) + (S(4.5) * wk * cu) * (t + S(2) * sp * cF);
         if constexpr (Trt) {
-          const R gp = S(0.5) * (g[K] + g[K + 1]);
-          const R gm = S(0.5) * (g[K] - g[K + 1]);
-          const R dp = sp * src_p - omega_p * (gp - eq_p);
-          const R dm = sm * src_m - omega_m * (gm - eq_m);
+          // TRT: P relaxes with omega+, and M = 3 w (omega- rho (c.u) + s- cF) with omega-.
+          const R mm = (S(3) * wk) * (orho_m * cu + sm * cF);
+          const R dp = p - (S(0.5) * omega_p) * (g[K] + g[K + 1]);
+          const R dm = mm - (S(0.5) * omega_m) * (g[K] - g[K + 1]);
           g[K] = g[K] + dp + dm;
           g[K + 1] = g[K + 1] + dp - dm;
         } else {
-          g[K] = g[K] - omega_p * (g[K] - (eq_p + eq_m)) + sp * (src_p + src_m);
-          g[K + 1] = g[K + 1] - omega_p * (g[K + 1] - (eq_p - eq_m)) + sp * (src_p - src_m);
+          const R mm = (S(3) * wk) * (t + sp * cF);
+          g[K] = keep_p * g[K] + (p + mm);
+          g[K + 1] = keep_p * g[K + 1] + (p - mm);
         }
       },
       std::make_integer_sequence<int, (Q - 1) / 2>{});

@@ -1,7 +1,5 @@
 #include "lattice/fluid.hpp"
 
-#include "lattice/layout.hpp"
-
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -9,9 +7,6 @@
 #include <cstring>
 #include <istream>
 #include <ostream>
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -80,8 +75,9 @@ struct WallLink {
 // the streaming bandwidth (a separate array per direction gives 19 concurrent
 // streams and stalls well below it). Row padding: block 0 holds the left x
 // halo in its last lane, fluid x = 0 starts block 1, and one spare block after
-// the last fluid block holds the right halo. A few unused lines may follow a
-// row, and a plane (chooseStrides, layout.hpp).
+// the last fluid block holds the right halo. Rows and planes are not padded:
+// padding against 4 KiB address aliasing helped the masked stores of the
+// session-4 odd sweep and slows the present one (data/bench/README.md).
 template <class S>
 class FluidT final : public Fluid {
   static constexpr int L = 64 / sizeof(S);
@@ -96,9 +92,8 @@ class FluidT final : public Fluid {
         nx_(b.nodes[0]), ny_(b.nodes[1]), nz_(b.nodes[2]),
         fluid_blocks_((nx_ + L - 1) / L),
         blocks_per_row_(fluid_blocks_ + 2),
-        strides_(strides(blocks_per_row_ * Q, ny_ + 2)),
-        row_(strides_.row_lines * L),
-        plane_(strides_.plane_lines * L),
+        row_(blocks_per_row_ * Q * L),
+        plane_(row_ * (ny_ + 2)),
         frow_(blocks_per_row_ * 3 * L),
         fplane_(frow_ * (ny_ + 2)),
         pops_(checkedSize(plane_ * (nz_ + 2))),
@@ -213,12 +208,12 @@ class FluidT final : public Fluid {
     const long* const off = rowOffsets(y, z, boundary_off);
     const long prev = blockStep(b, -1), next = blockStep(b, +1);
     V g[Q];
-    auto read = [&]<int I>() {
+    auto read = [&]<int I>() SOFTPAIR_INLINE_LAMBDA {
       if constexpr (!AfterEven) g[I] = load(blk + I * L);
       else g[I] = loadShifted<-c[I][0]>(blk + off[rowIndex(-c[I][1], -c[I][2])] + opposite(I) * L,
                                           c[I][0] < 0 ? next : prev);
     };
-    [&]<int... I>(std::integer_sequence<int, I...>) { (read.template operator()<I>(), ...); }(
+    [&]<int... I>(std::integer_sequence<int, I...>) SOFTPAIR_INLINE_LAMBDA { (read.template operator()<I>(), ...); }(
         std::make_integer_sequence<int, Q>{});
     V Fx{}, Fy{}, Fz{};
     Fx += body_[0];
@@ -392,13 +387,6 @@ class FluidT final : public Fluid {
     }
   }
 
-  // Padded strides for FP64 only. Interleaved A/B at 64^3, 128^3, 200^3 (2
-  // threads, session 4): FP64 +19 to +22 % MLUPS; FP32 +48 % at 64^3, +2 % at
-  // 128^3 but -22 % at 200^3, which the alias count does not explain.
-  static Strides strides(long row_lines, long rows_per_plane) {
-    if constexpr (sizeof(S) == 8) return chooseStrides(row_lines, rows_per_plane);
-    else return {row_lines, row_lines * rows_per_plane};
-  }
   static std::size_t checkedSize(long n) {
     if (double(n) >= 4.0e9) throw std::invalid_argument("box too large: population array exceeds 2^32 elements");
     return std::size_t(n);
@@ -485,33 +473,7 @@ class FluidT final : public Fluid {
   // Writes v to x positions (block lanes) + s; the two touched lines are
   // read-modified-written, which is safe because in the odd sweep every slot
   // has exactly one owner and a row's blocks are visited in order by one thread.
-  // As storeShifted, for a block whose lanes are all fluid: with AVX-512 the
-  // vector is rotated by one lane and written with two masked stores, so no
-  // line has to be read back.
-  template <int Sh>
-  static SOFTPAIR_INLINE void storeShiftedFull(S* p, V v, long step = Sh * Q * L) {
-#if defined(__AVX512F__)
-    if constexpr (Sh != 0) {
-      constexpr unsigned all = (1u << L) - 1;
-      // Sh > 0: r = [v[L-1], v[0..L-2]]: lanes 1.. to this line, lane 0 to the next
-      // Sh < 0: r = [v[1..L-1], v[0]]: lanes ..L-2 to this line, lane L-1 to the previous
-      const V r = __builtin_shuffle(v, v, Sh > 0 ? rotateUp() : rotateDown());
-      constexpr unsigned here = Sh > 0 ? all & ~1u : all >> 1;
-      constexpr unsigned there = all & ~here;
-      S* other = p + step;
-      if constexpr (sizeof(S) == 8) {
-        _mm512_mask_store_pd(p, __mmask8(here), __m512d(r));
-        _mm512_mask_store_pd(other, __mmask8(there), __m512d(r));
-      } else {
-        _mm512_mask_store_ps(p, __mmask16(here), __m512(r));
-        _mm512_mask_store_ps(other, __mmask16(there), __m512(r));
-      }
-      return;
-    }
-#endif
-    storeShifted<Sh>(p, v, step);
-  }
-
+  // (The sweep uses it for a partial last block only.)
   template <int Sh>
   static SOFTPAIR_INLINE void storeShifted(S* p, V v, long step = Sh * Q * L) {
     if constexpr (Sh == 0) store(p, v);
@@ -539,16 +501,6 @@ class FluidT final : public Fluid {
     }
     return m;
   }
-  static constexpr VM rotateUp() {  // r[l] = v[(l - 1) mod L]
-    VM m{};
-    for (int l = 0; l < L; ++l) m[l] = (l + L - 1) % L;
-    return m;
-  }
-  static constexpr VM rotateDown() {  // r[l] = v[(l + 1) mod L]
-    VM m{};
-    for (int l = 0; l < L; ++l) m[l] = (l + 1) % L;
-    return m;
-  }
   static constexpr VM shiftUp() { return makeMask(0); }
   static constexpr VM shiftDown() { return makeMask(1); }
   static constexpr VM keepFirstThenShifted() { return makeMask(2); }
@@ -566,6 +518,14 @@ class FluidT final : public Fluid {
   // reads and writes the slots at the opposite face, so those axes need no
   // halo pass. Each slot still has exactly one owner, and the owners of a
   // cache line all lie in one row (one thread), so there are no races.
+  // The odd sweep writes whole aligned lines: the line of an x-shifted slot
+  // takes L - 1 lanes from one block and one lane from its neighbour, so it
+  // is stored once both are known (out[]: x + 1 in block b, x - 1 in block
+  // b + 1). No load then touches a line with a store in flight, and no
+  // masked store is needed. Against the session-4 sweep (one rotation and two
+  // masked stores per shifted slot) this and the regrouped collision
+  // (collision.hpp) raised the 2-thread roofline fraction at 128^3 FP64 from
+  // 0.51-0.78 to 0.9-1.0 (data/bench/README.md, session 5).
   template <bool Even, bool Trt, ForceMode FM>
   void sweep() {
     S* const pops = pops_.data;
@@ -588,10 +548,14 @@ class FluidT final : public Fluid {
           const long* const src = rowOffsets(y, z, boundary_off);
           for (int k = 0; k < 9; ++k) off[k] = src[k];
         }
-        for (long b = 1; b <= fluid_blocks_; ++b) {
+        V out[Q];    // odd sweep: block b - 1's outgoing x-shifted populations (write)
+        // One block; First, Last (of the row) and Masked (a partial last
+        // block) are template flags so that the interior blocks run a loop
+        // body without row-end branches.
+        auto blockAt = [&]<bool First, bool Last, bool Masked>(long b) SOFTPAIR_INLINE_LAMBDA {
           S* const blk = pops + row + b * (Q * L);
-          const bool masked = last_partial && b == fluid_blocks_;
-          const long prev = blockStep(b, -1), next = blockStep(b, +1);
+          constexpr bool masked = Masked;
+          const long prev = First ? blockStep(b, -1) : -(Q * L), next = Last ? blockStep(b, +1) : Q * L;
           // The hardware prefetcher alone does not run far enough ahead of the
           // collision work, so ask for the 19 lines this sweep will touch a few
           // blocks downstream (even: the block itself; odd: the lines
@@ -601,20 +565,21 @@ class FluidT final : public Fluid {
             for (int k = 0; k < Q; ++k) __builtin_prefetch(ahead + 64 * k, 1, 3);
           } else {
             const S* ahead = blk + kPrefetchBlocks * (Q * L);
-            auto touch = [&]<int I>() { __builtin_prefetch(ahead + off[rowIndex(c[I][1], c[I][2])] + I * L, 1, 3); };
-            [&]<int... I>(std::integer_sequence<int, I...>) { (touch.template operator()<I>(), ...); }(
+            auto touch = [&]<int I>() SOFTPAIR_INLINE_LAMBDA { __builtin_prefetch(ahead + off[rowIndex(c[I][1], c[I][2])] + I * L, 1, 3); };
+            [&]<int... I>(std::integer_sequence<int, I...>) SOFTPAIR_INLINE_LAMBDA { (touch.template operator()<I>(), ...); }(
                 std::make_integer_sequence<int, Q>{});
           }
           V g[Q];
-          auto read = [&]<int I>() {
+          auto read = [&]<int I>() SOFTPAIR_INLINE_LAMBDA {
             if constexpr (Even) g[I] = load(blk + I * L);
             else {
               // incoming I comes from slot opposite(I) of node x - c_I
-              constexpr int O = opposite(I);
-              g[I] = loadShifted<-c[I][0]>(blk + off[rowIndex(-c[I][1], -c[I][2])] + O * L, c[I][0] < 0 ? next : prev);
+              constexpr int O = opposite(I), Sh = -c[I][0];
+              const S* const p = blk + off[rowIndex(-c[I][1], -c[I][2])] + O * L;
+              g[I] = loadShifted<Sh>(p, Sh > 0 ? next : prev);
             }
           };
-          [&]<int... I>(std::integer_sequence<int, I...>) { (read.template operator()<I>(), ...); }(
+          [&]<int... I>(std::integer_sequence<int, I...>) SOFTPAIR_INLINE_LAMBDA { (read.template operator()<I>(), ...); }(
               std::make_integer_sequence<int, Q>{});
           V Fx{}, Fy{}, Fz{};
           if constexpr (FM != ForceMode::None) { Fx += bx; Fy += by; Fz += bz; }
@@ -623,19 +588,52 @@ class FluidT final : public Fluid {
             Fx += load(fb); Fy += load(fb + L); Fz += load(fb + 2 * L);
           }
           collide<Trt>(g, Fx, Fy, Fz, om_p, om_m);
-          auto write = [&]<int I>() {
+          auto write = [&]<int I>() SOFTPAIR_INLINE_LAMBDA {
             if constexpr (Even) {
               S* p = blk + opposite(I) * L;
               store(p, masked ? (last_mask ? g[I] : load(p)) : g[I]);
             } else {
+              constexpr int cx = c[I][0];
               S* p = blk + off[rowIndex(c[I][1], c[I][2])] + I * L;
-              const long step = c[I][0] > 0 ? next : prev;
-              if (masked) storeShifted<c[I][0]>(p, last_mask ? g[I] : loadShifted<c[I][0]>(p, step), step);
-              else storeShiftedFull<c[I][0]>(p, g[I], step);
+              const long step = cx > 0 ? next : prev;
+              if constexpr (cx == 0) store(p, masked ? (last_mask ? g[I] : load(p)) : g[I]);
+              else if constexpr (Masked) {
+                // Hand over what block b - 1 left pending, then merge lane by lane.
+                if constexpr (cx > 0) { if constexpr (!First) p[0] = out[I][L - 1]; }
+                else if constexpr (!First) store(p + prev, __builtin_shuffle(out[I], g[I], shiftUp()));
+                storeShifted<cx>(p, last_mask ? g[I] : loadShifted<cx>(p, step), step);
+              } else if constexpr (cx > 0) {
+                // x + 1: line b gets [last lane of block b - 1, lanes 0..L-2 of
+                // this one], one aligned store; the row's first line keeps
+                // lane 0 (its owner is the row's last node), and the last
+                // lane goes to the next line when the row ends.
+                store(p, First ? __builtin_shuffle(load(p), g[I], keepFirstThenShifted())
+                               : __builtin_shuffle(out[I], g[I], shiftDown()));
+                if constexpr (Last) p[step] = g[I][L - 1];
+                out[I] = g[I];
+              } else {
+                // x - 1: line b - 1 is complete once lane 0 of this block is
+                // known; the row's last line keeps its last lane (written at
+                // b = 1 when x wraps, else the halo's).
+                if constexpr (First) p[step + L - 1] = g[I][0];
+                else store(p + prev, __builtin_shuffle(out[I], g[I], shiftUp()));
+                if constexpr (Last) store(p, __builtin_shuffle(load(p), g[I], shiftedThenKeepLast()));
+                out[I] = g[I];
+              }
             }
           };
-          [&]<int... I>(std::integer_sequence<int, I...>) { (write.template operator()<I>(), ...); }(
+          [&]<int... I>(std::integer_sequence<int, I...>) SOFTPAIR_INLINE_LAMBDA { (write.template operator()<I>(), ...); }(
               std::make_integer_sequence<int, Q>{});
+        };
+        const long nb = fluid_blocks_;
+        if (nb == 1) {
+          if (last_partial) blockAt.template operator()<true, true, true>(1);
+          else blockAt.template operator()<true, true, false>(1);
+        } else {
+          blockAt.template operator()<true, false, false>(1);
+          for (long b = 2; b < nb; ++b) blockAt.template operator()<false, false, false>(b);
+          if (last_partial) blockAt.template operator()<false, true, true>(nb);
+          else blockAt.template operator()<false, true, false>(nb);
         }
         if (x_row_end) xPeriodicRowEnd<Even>(pops + row, y, z, off);
       }
@@ -667,7 +665,7 @@ class FluidT final : public Fluid {
         }
       }
     };
-    [&]<int... I>(std::integer_sequence<int, I...>) { (link.template operator()<I>(), ...); }(
+    [&]<int... I>(std::integer_sequence<int, I...>) SOFTPAIR_INLINE_LAMBDA { (link.template operator()<I>(), ...); }(
         std::make_integer_sequence<int, Q>{});
   }
 
@@ -792,7 +790,6 @@ class FluidT final : public Fluid {
 
   const long nx_, ny_, nz_;
   const long fluid_blocks_, blocks_per_row_;
-  const Strides strides_;  // rows and planes padded against 4 KiB aliasing (layout.hpp)
   const long row_, plane_, frow_, fplane_;
   AlignedArray<S> pops_;
   AlignedArray<S> force_;
