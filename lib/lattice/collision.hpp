@@ -114,8 +114,12 @@ SOFTPAIR_INLINE R equilibriumShifted(int i, R rho, R ux, R uy, R uz) {
 // base = (rho - 1) - 1.5 rho u.u, s = 1 - omega/2 (the terms of
 // equilibriumShifted and of the Guo source, Guo et al. 2002 eq. 20), and
 // g_k <- (1 - omega) g_k + P + M, g_k+1 <- (1 - omega) g_k+1 + P - M.
-template <bool Trt, class R>
-SOFTPAIR_INLINE void collide(R* g, R fx, R fy, R fz, ScalarOf<R> omega_p, ScalarOf<R> omega_m) {
+//
+// `done` is called as done.template operator()<K>() once g[K] (and, for K > 0,
+// g[K + 1]) hold their post-collision values, so that a caller can store them
+// while the rest of the node is still being collided (fewer live registers).
+template <bool Trt, class R, class Done>
+SOFTPAIR_INLINE void collideThen(R* g, R fx, R fy, R fz, ScalarOf<R> omega_p, ScalarOf<R> omega_m, Done&& done) {
   using S = ScalarOf<R>;
   const Moments<R> m = moments(g, fx, fy, fz);
   const R uu = m.ux * m.ux + m.uy * m.uy + m.uz * m.uz;
@@ -127,6 +131,7 @@ SOFTPAIR_INLINE void collide(R* g, R fx, R fy, R fz, ScalarOf<R> omega_p, Scalar
   const R orho_p = omega_p * m.rho, orho_m = omega_m * m.rho;
   const S keep_p = S(1) - omega_p;
   g[0] = keep_p * g[0] + S(w[0]) * b0;
+  done.template operator()<0>();
   detail::forPairs(
       [&]<int K>() SOFTPAIR_INLINE_LAMBDA {
         constexpr S wk = S(w[K]);
@@ -146,8 +151,14 @@ SOFTPAIR_INLINE void collide(R* g, R fx, R fy, R fz, ScalarOf<R> omega_p, Scalar
           g[K] = keep_p * g[K] + (p + mm);
           g[K + 1] = keep_p * g[K + 1] + (p - mm);
         }
+        done.template operator()<K>();
       },
       std::make_integer_sequence<int, (Q - 1) / 2>{});
+}
+
+template <bool Trt, class R>
+SOFTPAIR_INLINE void collide(R* g, R fx, R fy, R fz, ScalarOf<R> omega_p, ScalarOf<R> omega_m) {
+  collideThen<Trt>(g, fx, fy, fz, omega_p, omega_m, []<int K>() {});
 }
 
 template <class R>

@@ -587,7 +587,6 @@ class FluidT final : public Fluid {
             const S* fb = force + frow + b * (3 * L);
             Fx += load(fb); Fy += load(fb + L); Fz += load(fb + 2 * L);
           }
-          collide<Trt>(g, Fx, Fy, Fz, om_p, om_m);
           auto write = [&]<int I>() SOFTPAIR_INLINE_LAMBDA {
             if constexpr (Even) {
               S* p = blk + opposite(I) * L;
@@ -622,8 +621,11 @@ class FluidT final : public Fluid {
               }
             }
           };
-          [&]<int... I>(std::integer_sequence<int, I...>) SOFTPAIR_INLINE_LAMBDA { (write.template operator()<I>(), ...); }(
-              std::make_integer_sequence<int, Q>{});
+          // Each pair is written as soon as it is collided.
+          collideThen<Trt>(g, Fx, Fy, Fz, om_p, om_m, [&]<int K>() SOFTPAIR_INLINE_LAMBDA {
+            write.template operator()<K>();
+            if constexpr (K > 0) write.template operator()<K + 1>();
+          });
         };
         const long nb = fluid_blocks_;
         if (nb == 1) {
