@@ -525,7 +525,8 @@ class FluidT final : public Fluid {
   // masked store is needed. Against the session-4 sweep (one rotation and two
   // masked stores per shifted slot) this and the regrouped collision
   // (collision.hpp) raised the 2-thread roofline fraction at 128^3 FP64 from
-  // 0.51-0.78 to 0.9-1.0 (data/bench/README.md, session 5).
+  // 0.51-0.78 to 0.9-1.0 (data/bench/README.md, session 5). Each pair is stored
+  // as soon as it is collided (collideThen): fewer live registers, fewer spills.
   template <bool Even, bool Trt, ForceMode FM>
   void sweep() {
     S* const pops = pops_.data;
