@@ -112,7 +112,7 @@ SOFTPAIR_INLINE R equilibriumShifted(int i, R rho, R ux, R uy, R uz) {
 // cF = c.F, the even and odd parts of omega g^eq + (1 - omega/2) S are
 //   P = w [omega base - 3 s uF] + 4.5 w (c.u) (t + 2 s cF),  M = 3 w (t + s cF),
 // base = (rho - 1) - 1.5 rho u.u, s = 1 - omega/2 (the terms of
-// equilibriumShifted and of the Guo source, Guo et al. 2002 eq. 20), and
+// equilibriumShifted and of the Guo source, Guo et al. 2002), and
 // g_k <- (1 - omega) g_k + P + M, g_k+1 <- (1 - omega) g_k+1 + P - M.
 //
 // `done` is called as done.template operator()<K>() once g[K] (and, for K > 0,

@@ -555,7 +555,6 @@ class FluidT final : public Fluid {
         // body without row-end branches.
         auto blockAt = [&]<bool First, bool Last, bool Masked>(long b) SOFTPAIR_INLINE_LAMBDA {
           S* const blk = pops + row + b * (Q * L);
-          constexpr bool masked = Masked;
           const long prev = First ? blockStep(b, -1) : -(Q * L), next = Last ? blockStep(b, +1) : Q * L;
           // The hardware prefetcher alone does not run far enough ahead of the
           // collision work, so ask for the 19 lines this sweep will touch a few
@@ -588,15 +587,20 @@ class FluidT final : public Fluid {
             const S* fb = force + frow + b * (3 * L);
             Fx += load(fb); Fy += load(fb + L); Fz += load(fb + 2 * L);
           }
+          // An unshifted line: v, but in a partial last block the lanes past nx keep p's contents.
+          auto fluidLanes = [&](const S* p, V v) SOFTPAIR_INLINE_LAMBDA {
+            if constexpr (Masked) return last_mask ? v : load(p);
+            else return v;
+          };
           auto write = [&]<int I>() SOFTPAIR_INLINE_LAMBDA {
             if constexpr (Even) {
               S* p = blk + opposite(I) * L;
-              store(p, masked ? (last_mask ? g[I] : load(p)) : g[I]);
+              store(p, fluidLanes(p, g[I]));
             } else {
               constexpr int cx = c[I][0];
               S* p = blk + off[rowIndex(c[I][1], c[I][2])] + I * L;
               const long step = cx > 0 ? next : prev;
-              if constexpr (cx == 0) store(p, masked ? (last_mask ? g[I] : load(p)) : g[I]);
+              if constexpr (cx == 0) store(p, fluidLanes(p, g[I]));
               else if constexpr (Masked) {
                 // Hand over what block b - 1 left pending, then merge lane by lane.
                 if constexpr (cx > 0) { if constexpr (!First) p[0] = out[I][L - 1]; }
