@@ -50,9 +50,11 @@ declare -A cases=(
   [nh_ca0.05_a6_1280_re0.05_fp32_box20]="--set 'numerics.precision=\"fp32\"' --set 'box.size=[20.0,20.0,20.0]'"
   [nh_ca0.05_a6_1280_re0.05_fp32_box10_vort20]="--set 'numerics.precision=\"fp32\"' --set 'box.size=[10.0,20.0,10.0]'"
   [nh_ca0.05_a6_1280_re0.05_fp32_box20_vort10]="--set 'numerics.precision=\"fp32\"' --set 'box.size=[20.0,10.0,20.0]'"
-  # The best run without the 10 a box's confinement: 16 a along the flow and the walls (where the
-  # box study finds all of it), 10 a along the vorticity (which changes D by < 1e-4).
-  [nh_ca0.05_a16_5120_re0.05_fp32_box16_vort10]="--set numerics.a=16 --set capsule.0.faces=5120 --set 'numerics.precision=\"fp32\"' --set 'box.size=[16.0,10.0,16.0]'"
+  # The best run without the 10 a box's confinement: 15 a along the flow and the walls (where the
+  # box study finds all of it; 15 a and 16 a give the same D at a = 6), 10 a along the vorticity
+  # (which changes D by < 1e-4). Strain 6: D is steady from 4 on (the box-10 a = 16 run's mean over
+  # 4.8-6 is 0.013 % below its mean over 6.4-8).
+  [nh_ca0.05_a16_5120_re0.05_fp32_box15_vort10]="--set numerics.a=16 --set capsule.0.faces=5120 --set 'numerics.precision=\"fp32\"' --set 'box.size=[15.0,10.0,15.0]' --set run.strain=6.0"
 )
 order=(nh_ca0.05_a6_1280_re0.05 nh_ca0.05_a6_1280_re0.01 nh_ca0.05_a6_5120_re0.05 sk_ca0.0125_a6_1280_re0.05
        sk_ca0.0125_a8_5120_re0.05 nh_ca0.05_a10_5120_re0.05
@@ -61,7 +63,7 @@ order=(nh_ca0.05_a6_1280_re0.05 nh_ca0.05_a6_1280_re0.01 nh_ca0.05_a6_5120_re0.0
        nh_ca0.05_a16_5120_re0.05_fp32 nh_ca0.1_a12_5120_re0.05
        nh_ca0.05_a6_1280_re0.05_fp32_box10 nh_ca0.05_a6_1280_re0.05_fp32_box16 nh_ca0.05_a6_1280_re0.05_fp32_box20
        nh_ca0.05_a6_1280_re0.05_fp32_box10_vort20 nh_ca0.05_a6_1280_re0.05_fp32_box20_vort10
-       nh_ca0.05_a16_5120_re0.05_fp32_box16_vort10)
+       nh_ca0.05_a16_5120_re0.05_fp32_box15_vort10)
 [ $# -gt 0 ] && order=("$@")
 mkdir -p "$out"
 for c in "${order[@]}"; do
