@@ -32,6 +32,15 @@ struct AxisStencil {
 
 AxisStencil axisStencil(Kernel k, double position, long nodes, bool periodic);
 
+// A point's stencil on the three axes; near_wall: some node lies beyond a wall.
+struct PointStencil {
+  AxisStencil a[3];
+  bool near_wall = false;
+};
+// The stencils of a set of points. A time step spreads at X(t) and, after the
+// fluid step, interpolates at the same X(t): computed once, used by both.
+using Stencils = std::vector<PointStencil>;
+
 // An index box of lattice nodes (unwrapped on periodic axes).
 struct NodeBox {
   std::array<long, 3> lo{0, 0, 0}, size{0, 0, 0};
@@ -57,6 +66,12 @@ class ImmersedBoundary {
   };
   void interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points, std::vector<Vec3>& U,
                    Scratch& scratch) const;
+  // The same from the points' stencils (stencils() of the positions wanted).
+  void interpolate(const lattice::Fluid& fluid, const Stencils& stencils, std::vector<Vec3>& U,
+                   Scratch& scratch) const;
+
+  // The points' stencils; throws if a position is not finite.
+  void stencils(const std::vector<Vec3>& points, Stencils& out) const;
 
   // Adds F[p] * weight to the fluid's force field at every stencil node: the
   // points are summed in order into a box buffer, which is then added to the
@@ -69,9 +84,13 @@ class ImmersedBoundary {
   // Adds the force dropped beyond walls to `dropped`.
   NodeBox spreadToBuffer(const std::vector<Vec3>& points, const std::vector<Vec3>& F, std::vector<Vec3>& buffer,
                          Vec3& dropped) const;
+  // The same from the points' stencils.
+  NodeBox spreadToBuffer(const Stencils& stencils, const std::vector<Vec3>& F, std::vector<Vec3>& buffer,
+                         Vec3& dropped) const;
 
  private:
-  NodeBox stencilBox(const std::vector<Vec3>& points) const;
+  // The node box around all stencils (fluid nodes only on wall axes).
+  NodeBox stencilBox(const Stencils& stencils) const;
 
   boundary::Box box_;
   Kernel kernel_;

@@ -82,6 +82,7 @@ template <class S>
 class FluidT final : public Fluid {
   static constexpr int L = 64 / sizeof(S);
   static constexpr int kPrefetchBlocks = 8;  // blocks ahead (~10 KB)
+  static constexpr std::size_t kBoxPrefetchBlocks = 4;  // velocityBox: listed blocks ahead
   typedef S V __attribute__((vector_size(64)));
   using M = std::conditional_t<sizeof(S) == 8, std::int64_t, std::int32_t>;
   typedef M VM __attribute__((vector_size(64)));
@@ -176,26 +177,68 @@ class FluidT final : public Fluid {
     out.resize(std::size_t(size[0] * size[1] * size[2]));
     if (needed && needed->size() != out.size()) throw std::invalid_argument("velocityBox: mask size mismatch");
     const bool odd = time_ % 2 == 1;
+    // The box's nodes lie in lines the last sweep left in memory, a few blocks
+    // per row (a membrane shell crosses a row in short runs): latency-bound.
+    // So a plane's needed blocks are listed first and each block's lines are
+    // prefetched a few blocks ahead of its velocity (1.3-1.5x, bench README).
+    struct Item {
+      long j, b;  // box row, lattice block
+      int i0, i1; // box x range [i0, i1) that lies in block b
+    };
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < size[2]; ++k)
+    for (long k = 0; k < size[2]; ++k) {
+      const long z = wrap(lo[2] + k, 2);
+      std::vector<Item> items;
       for (long j = 0; j < size[1]; ++j) {
-        const long y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
         const std::size_t row_out = std::size_t((k * size[1] + j) * size[0]);
-        // A whole vector block's velocities at once (the sweep's own loads and
-        // moments), kept while the box row stays in that block.
-        alignas(64) S ux[L], uy[L], uz[L];
-        long have = -1;
         for (long i = 0; i < size[0]; ++i) {
           if (needed && !(*needed)[row_out + i]) continue;
-          const long px = wrap(lo[0] + i, 0) + L, b = px / L, lane = px % L;
-          if (b != have) {
-            if (odd) blockVelocity<true>(y, z, b, ux, uy, uz);
-            else blockVelocity<false>(y, z, b, ux, uy, uz);
-            have = b;
-          }
+          const long b = (wrap(lo[0] + i, 0) + L) / L;
+          if (!items.empty() && items.back().j == j && items.back().b == b) items.back().i1 = int(i + 1);
+          else items.push_back({j, b, int(i), int(i + 1)});
+        }
+      }
+      alignas(64) S ux[L], uy[L], uz[L];
+      for (std::size_t n = 0; n < items.size(); ++n) {
+        if (n + kBoxPrefetchBlocks < items.size()) {
+          const Item& a = items[n + kBoxPrefetchBlocks];
+          if (odd) prefetchBlockVelocity<true>(wrap(lo[1] + a.j, 1), z, a.b);
+          else prefetchBlockVelocity<false>(wrap(lo[1] + a.j, 1), z, a.b);
+        }
+        const Item& it = items[n];
+        const long y = wrap(lo[1] + it.j, 1);
+        if (odd) blockVelocity<true>(y, z, it.b, ux, uy, uz);
+        else blockVelocity<false>(y, z, it.b, ux, uy, uz);
+        const std::size_t row_out = std::size_t((k * size[1] + it.j) * size[0]);
+        for (long i = it.i0; i < it.i1; ++i) {
+          if (needed && !(*needed)[row_out + i]) continue;
+          const long lane = (wrap(lo[0] + i, 0) + L) % L;
           out[row_out + i] = {double(ux[lane]), double(uy[lane]), double(uz[lane])};
         }
       }
+    }
+  }
+
+  // The lines blockVelocity<AfterEven>(y, z, b) will read (a prefetch hint:
+  // a row end's wrapped neighbour block is not followed, harmless).
+  template <bool AfterEven>
+  void prefetchBlockVelocity(long y, long z, long b) const {
+    const S* const blk = pops_.data + rowBase(y, z) + b * (Q * L);
+    if constexpr (!AfterEven) {
+      for (int i = 0; i < Q; ++i) __builtin_prefetch(blk + i * L, 0, 3);
+    } else {
+      long boundary_off[9];
+      const long* const off = rowOffsets(y, z, boundary_off);
+      for (int i = 0; i < Q; ++i) {
+        const S* p = blk + off[rowIndex(-c[i][1], -c[i][2])] + opposite(i) * L;
+        __builtin_prefetch(p, 0, 3);
+        if (c[i][0] != 0) __builtin_prefetch(p + (c[i][0] < 0 ? Q * L : -Q * L), 0, 3);
+      }
+    }
+    if (params_.force_field) {
+      const S* fb = force_.data + (z + 1) * fplane_ + (y + 1) * frow_ + b * (3 * L);
+      for (int a = 0; a < 3; ++a) __builtin_prefetch(fb + a * L, 0, 3);
+    }
   }
 
   // Velocity u = (sum g c + F/2)/rho of the L nodes of block b in row (y, z),

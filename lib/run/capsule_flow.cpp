@@ -130,6 +130,7 @@ void CapsuleFlow::step() {
   // parallel; the buffers are then added to the field in capsule order.
   std::vector<coupling::Vec3> dropped(capsules_.size(), coupling::Vec3{0, 0, 0});
   spreadBuffers_.resize(capsules_.size());
+  stencils_.resize(capsules_.size());
 #pragma omp parallel for schedule(static, 1)
   for (long c = 0; c < nc; ++c) {
     const auto& x = capsules_[c].positions();
@@ -145,7 +146,10 @@ void CapsuleFlow::step() {
       pts[v] = {x[v][0], x[v][1], x[v][2]};
       fs[v] = {f[0], f[1], f[2]};
     }
-    if (failure[c].empty()) written_[c] = ib_.spreadToBuffer(pts, fs, spreadBuffers_[c], dropped[c]);
+    if (!failure[c].empty()) continue;
+    // The stencils at X(t) serve the interpolation after the fluid step too.
+    ib_.stencils(pts, stencils_[c]);
+    written_[c] = ib_.spreadToBuffer(stencils_[c], fs, spreadBuffers_[c], dropped[c]);
   }
   for (const auto& msg : failure)
     if (!msg.empty()) throw SimulationFailure(msg);
@@ -165,9 +169,8 @@ void CapsuleFlow::step() {
   interpScratch_.resize(capsules_.size());
   auto advect = [&](long c) {
     auto& x = capsules_[c].positions();
-    std::vector<coupling::Vec3> pts(x.size()), vel;
-    for (std::size_t v = 0; v < x.size(); ++v) pts[v] = {x[v][0], x[v][1], x[v][2]};
-    ib_.interpolate(*fluid_, pts, vel, interpScratch_[c]);
+    std::vector<coupling::Vec3> vel;
+    ib_.interpolate(*fluid_, stencils_[c], vel, interpScratch_[c]);  // at X(t), as spread
     for (std::size_t v = 0; v < x.size(); ++v) {
       const auto& u = vel[v];
       const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);

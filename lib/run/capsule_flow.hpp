@@ -87,6 +87,7 @@ class CapsuleFlow {
   std::vector<coupling::NodeBox> written_;  // force-field boxes of the last spread
   std::vector<std::vector<coupling::Vec3>> spreadBuffers_;  // per capsule
   std::vector<coupling::ImmersedBoundary::Scratch> interpScratch_;  // per capsule
+  std::vector<coupling::Stencils> stencils_;  // per capsule: this step's stencils at X(t)
   bool field_clean_ = false;                // the whole field has been cleared once
   // scratch
   std::vector<std::vector<membrane::Vec3>> forces_;

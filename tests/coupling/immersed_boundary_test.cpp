@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 using namespace softpair;
 using namespace softpair::coupling;
@@ -69,6 +70,77 @@ TEST_P(PerKernel, InterpolatesLinearFieldsExactly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, PerKernel, ::testing::Values(Kernel::TwoPoint, Kernel::ThreePoint, Kernel::FourPoint));
+
+// Positions may be unwrapped by many periods (a capsule that has travelled
+// along a periodic duct): indices wrap into the domain, weights are those of
+// the wrapped position (exact here: offsets by whole periods are exact).
+TEST(AxisStencil, WrapsUnwrappedPeriodicPositions) {
+  const long n = 12;
+  for (double p : {3.25, 0.375, 11.625, -0.3125}) {  // dyadic: p + k n is exact
+    const AxisStencil home = axisStencil(Kernel::FourPoint, p, n, true);
+    for (long periods : {-1000L, -2L, -1L, 1L, 3L, 1001L}) {
+      const AxisStencil s = axisStencil(Kernel::FourPoint, p + double(periods * n), n, true);
+      ASSERT_EQ(s.count, home.count);
+      for (int i = 0; i < s.count; ++i) {
+        EXPECT_EQ(s.raw[i], home.raw[i] + periods * n);
+        EXPECT_EQ(s.index[i], ((home.raw[i] % n) + n) % n) << "p " << p << " periods " << periods;
+        EXPECT_GE(s.index[i], 0);
+        EXPECT_LT(s.index[i], n);
+        EXPECT_EQ(s.weight[i], home.weight[i]);
+        EXPECT_EQ(s.beyond_wall[i], 0);
+      }
+    }
+  }
+  // On a wall axis nothing wraps: nodes outside [0, n) are beyond a wall.
+  const AxisStencil w = axisStencil(Kernel::ThreePoint, 0.2, n, false);
+  ASSERT_EQ(w.count, 3);
+  EXPECT_EQ(w.raw[0], -1);
+  EXPECT_EQ(w.beyond_wall[0], -1);
+  EXPECT_EQ(w.beyond_wall[1], 0);
+}
+
+// The time step computes the stencils once (spread at X(t)) and interpolates
+// from them after the fluid step: the same bits as from the points, across the
+// periodic ends and next to a wall.
+TEST(ImmersedBoundary, SharedStencilsGiveTheSameBitsAsPoints) {
+  boundary::Box box = boundary::periodicBox(12, 10, 12);
+  box.axes[2].kind = boundary::AxisKind::Walls;
+  box.axes[2].high_wall_velocity = {0.01, 0, 0};
+  lattice::FluidParams fp;
+  fp.force_field = true;
+  auto fluid = lattice::Fluid::create(box, fp);
+  fluid->initialise([](long x, long y, long z, double& rho, Vec3& u) {
+    rho = 1 + 1e-3 * std::sin(0.5 * x);
+    u = {1e-3 * std::cos(0.3 * y + 0.2 * z), 2e-4 * x, -1e-4 * z};
+  });
+  ImmersedBoundary ib(box, Kernel::ThreePoint);
+  auto pts = somePoints(-4.0);  // across both periodic x ends
+  pts.push_back({5.0, 5.0, 11.3});  // stencil reaches beyond the high wall
+  std::vector<Vec3> F;
+  for (std::size_t k = 0; k < pts.size(); ++k) F.push_back({1e-3 * std::sin(1.0 * k), 2e-4, -3e-4 * std::cos(2.0 * k)});
+  Stencils st;
+  ib.stencils(pts, st);
+  ASSERT_EQ(st.size(), pts.size());
+  EXPECT_TRUE(st.back().near_wall);
+  EXPECT_FALSE(st.front().near_wall);
+  std::vector<Vec3> b1, b2;
+  Vec3 d1{0, 0, 0}, d2{0, 0, 0};
+  const NodeBox n1 = ib.spreadToBuffer(pts, F, b1, d1), n2 = ib.spreadToBuffer(st, F, b2, d2);
+  EXPECT_EQ(n1.lo, n2.lo);
+  EXPECT_EQ(n1.size, n2.size);
+  ASSERT_EQ(b1.size(), b2.size());
+  EXPECT_EQ(0, std::memcmp(b1.data(), b2.data(), b1.size() * sizeof(Vec3)));
+  EXPECT_EQ(d1, d2);
+  EXPECT_NE(d1[0], 0.0);
+  fluid->addForceBox(n1.lo, n1.size, b1);
+  fluid->step();
+  std::vector<Vec3> U1, U2;
+  ImmersedBoundary::Scratch scratch;
+  ib.interpolate(*fluid, pts, U1);
+  ib.interpolate(*fluid, st, U2, scratch);
+  ASSERT_EQ(U1.size(), U2.size());
+  EXPECT_EQ(0, std::memcmp(U1.data(), U2.data(), U1.size() * sizeof(Vec3)));
+}
 
 TEST(ImmersedBoundary, NextToAWallUsesWallVelocityAndReportsDroppedForce) {
   boundary::Box box = boundary::periodicBox(8, 8, 8);
