@@ -307,13 +307,19 @@ class FluidT final : public Fluid {
     // (every lattice node then gets at most one add: the same bits).
 #pragma omp parallel for schedule(static) if (injective(size))
     for (long k = 0; k < size[2]; ++k)
-      for (long j = 0; j < size[1]; ++j)
-        for (long i = 0; i < size[0]; ++i) {
-          const Vec3& f = force[std::size_t((k * size[1] + j) * size[0] + i)];
-          if (f[0] == 0 && f[1] == 0 && f[2] == 0) continue;
-          const long x = wrap(lo[0] + i, 0), y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
-          for (int a = 0; a < 3; ++a) force_.data[forceSlot(a, x, y, z)] += S(f[a]);
+      for (long j = 0; j < size[1]; ++j) {
+        const long y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
+        S* const frow = force_.data + (z + 1) * fplane_ + (y + 1) * frow_;  // forceSlot's row
+        const Vec3* const f = force.data() + (k * size[1] + j) * size[0];
+        // x steps along the row; it wraps only on a periodic x (checkBox keeps
+        // a wall axis' box inside the fluid).
+        for (long i = 0, x = wrap(lo[0], 0); i < size[0]; ++i, x = x + 1 == nx_ ? 0 : x + 1) {
+          if (f[i][0] == 0 && f[i][1] == 0 && f[i][2] == 0) continue;
+          const long px = x + L;
+          S* const p = frow + (px / L) * (3 * L) + px % L;
+          for (int a = 0; a < 3; ++a) p[a * L] += S(f[i][a]);
         }
+      }
   }
 
   Summary summary() const override {

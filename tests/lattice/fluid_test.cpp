@@ -253,6 +253,40 @@ TEST_P(FluidPrecision, VelocityBoxMatchesNodeVelocity) {
   }
 }
 
+// addForceBox() walks each box row along x with the periodic wrap; it must add
+// exactly what per-node addForce() calls add, in the same order, also for a
+// box wider than the domain (two box nodes on one lattice node).
+TEST_P(FluidPrecision, AddForceBoxEqualsNodeAdds) {
+  FluidParams p;
+  p.precision = GetParam();
+  p.force_field = true;
+  const long nx = 19;
+  for (const std::array<long, 4> c : {std::array<long, 4>{-3, 1, 0, 8}, std::array<long, 4>{14, 0, 2, 8},
+                                      std::array<long, 4>{-3, 1, 0, nx + 4}, std::array<long, 4>{14, 0, 2, nx + 4}}) {
+    const std::array<long, 3> lo{c[0], c[1], c[2]}, size{c[3], 3, 3};
+    auto a = Fluid::create(mixedBox(nx), p), b = Fluid::create(mixedBox(nx), p);
+    a->initialise(waveState);
+    b->initialise(waveState);
+    std::vector<Vec3> F(std::size_t(size[0] * size[1] * size[2]));
+    for (std::size_t n = 0; n < F.size(); ++n)
+      F[n] = n % 5 == 0 ? Vec3{0, 0, 0} : Vec3{1e-4 * std::sin(0.3 * n), -2e-4, 5e-5 * std::cos(0.7 * n)};
+    a->addForceBox(lo, size, F);
+    for (long k = 0; k < size[2]; ++k)
+      for (long j = 0; j < size[1]; ++j)
+        for (long i = 0; i < size[0]; ++i) {
+          const Vec3& f = F[std::size_t((k * size[1] + j) * size[0] + i)];
+          if (f[0] == 0 && f[1] == 0 && f[2] == 0) continue;
+          b->addForce(((lo[0] + i) % nx + nx) % nx, lo[1] + j, lo[2] + k, f);
+        }
+    for (long z = 0; z < 5; ++z)
+      for (long y = 0; y < 6; ++y)
+        for (long x = 0; x < nx; ++x) {
+          const Vec3 ua = a->velocity(x, y, z), ub = b->velocity(x, y, z);
+          for (int d = 0; d < 3; ++d) ASSERT_EQ(ua[d], ub[d]) << "node " << x << "," << y << "," << z;
+        }
+  }
+}
+
 TEST_P(FluidPrecision, RestStateStaysAtRest) {
   FluidParams p;
   p.precision = GetParam();
