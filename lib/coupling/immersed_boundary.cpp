@@ -102,21 +102,18 @@ void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const Stencils& 
         const std::size_t row = nb.index(s.a[0].raw[0], s.a[1].raw[j], s.a[2].raw[k]);
         for (int i = 0; i < s.a[0].count; ++i) {
           const double wgt = s.a[0].weight[i] * s.a[1].weight[j] * s.a[2].weight[k];
-          Vec3 v;
-          if (!s.near_wall) {
-            v = buffer[row + std::size_t(s.a[0].raw[i] - s.a[0].raw[0])];
-          } else {
-            // A node beyond a wall takes that wall's velocity (no-slip continued).
-            const int side[3] = {s.a[0].beyond_wall[i], s.a[1].beyond_wall[j], s.a[2].beyond_wall[k]};
-            int wall_axis = -1;
+          // A node beyond a wall takes that wall's velocity (no-slip continued).
+          const int side[3] = {s.a[0].beyond_wall[i], s.a[1].beyond_wall[j], s.a[2].beyond_wall[k]};
+          int wall_axis = -1;
+          if (s.near_wall)
             for (int d = 0; d < 3; ++d)
               if (side[d] != 0) wall_axis = d;
-            if (wall_axis < 0) {
-              v = buffer[nb.index(s.a[0].raw[i], s.a[1].raw[j], s.a[2].raw[k])];
-            } else {
-              const auto& ax = box_.axes[wall_axis];
-              v = side[wall_axis] < 0 ? ax.low_wall_velocity : ax.high_wall_velocity;
-            }
+          Vec3 v;
+          if (wall_axis < 0) {
+            v = buffer[row + std::size_t(s.a[0].raw[i] - s.a[0].raw[0])];
+          } else {
+            const auto& ax = box_.axes[wall_axis];
+            v = side[wall_axis] < 0 ? ax.low_wall_velocity : ax.high_wall_velocity;
           }
           for (int d = 0; d < 3; ++d) u[d] += wgt * v[d];
         }

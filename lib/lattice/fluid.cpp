@@ -180,10 +180,11 @@ class FluidT final : public Fluid {
     // The box's nodes lie in lines the last sweep left in memory, a few blocks
     // per row (a membrane shell crosses a row in short runs): latency-bound.
     // So a plane's needed blocks are listed first and each block's lines are
-    // prefetched a few blocks ahead of its velocity (1.3-1.5x, bench README).
+    // prefetched a few blocks ahead of its velocity (data/bench/README.md,
+    // session 6).
     struct Item {
-      long j, b;  // box row, lattice block
-      int i0, i1; // box x range [i0, i1) that lies in block b
+      long j, y, b;  // box row, its lattice row, lattice block
+      int i0, i1;    // box x range [i0, i1) that lies in block b
     };
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < size[2]; ++k) {
@@ -195,20 +196,19 @@ class FluidT final : public Fluid {
           if (needed && !(*needed)[row_out + i]) continue;
           const long b = (wrap(lo[0] + i, 0) + L) / L;
           if (!items.empty() && items.back().j == j && items.back().b == b) items.back().i1 = int(i + 1);
-          else items.push_back({j, b, int(i), int(i + 1)});
+          else items.push_back({j, wrap(lo[1] + j, 1), b, int(i), int(i + 1)});
         }
       }
       alignas(64) S ux[L], uy[L], uz[L];
       for (std::size_t n = 0; n < items.size(); ++n) {
         if (n + kBoxPrefetchBlocks < items.size()) {
           const Item& a = items[n + kBoxPrefetchBlocks];
-          if (odd) prefetchBlockVelocity<true>(wrap(lo[1] + a.j, 1), z, a.b);
-          else prefetchBlockVelocity<false>(wrap(lo[1] + a.j, 1), z, a.b);
+          if (odd) prefetchBlockVelocity<true>(a.y, z, a.b);
+          else prefetchBlockVelocity<false>(a.y, z, a.b);
         }
         const Item& it = items[n];
-        const long y = wrap(lo[1] + it.j, 1);
-        if (odd) blockVelocity<true>(y, z, it.b, ux, uy, uz);
-        else blockVelocity<false>(y, z, it.b, ux, uy, uz);
+        if (odd) blockVelocity<true>(it.y, z, it.b, ux, uy, uz);
+        else blockVelocity<false>(it.y, z, it.b, ux, uy, uz);
         const std::size_t row_out = std::size_t((k * size[1] + it.j) * size[0]);
         for (long i = it.i0; i < it.i1; ++i) {
           if (needed && !(*needed)[row_out + i]) continue;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 using namespace softpair;
 using namespace softpair::coupling;
@@ -18,15 +19,27 @@ std::vector<Vec3> somePoints(double shift) {
   return p;
 }
 
+// Periodic in x and y, walls in z moving at the given velocities.
+boundary::Box zWalls(long nx, long ny, long nz, Vec3 low = {0, 0, 0}, Vec3 high = {0, 0, 0}) {
+  boundary::Box box = boundary::periodicBox(nx, ny, nz);
+  box.axes[2].kind = boundary::AxisKind::Walls;
+  box.axes[2].low_wall_velocity = low;
+  box.axes[2].high_wall_velocity = high;
+  return box;
+}
+
+std::unique_ptr<lattice::Fluid> withForceField(const boundary::Box& box) {
+  lattice::FluidParams fp;
+  fp.force_field = true;
+  return lattice::Fluid::create(box, fp);
+}
+
 class PerKernel : public ::testing::TestWithParam<Kernel> {};
 
 TEST_P(PerKernel, SpreadsTheTotalForceExactly) {
   // Periodic in x and y (points straddle the x boundary), walls in z far away.
-  boundary::Box box = boundary::periodicBox(12, 10, 12);
-  box.axes[2].kind = boundary::AxisKind::Walls;
-  lattice::FluidParams fp;
-  fp.force_field = true;
-  auto fluid = lattice::Fluid::create(box, fp);
+  const boundary::Box box = zWalls(12, 10, 12);
+  auto fluid = withForceField(box);
   ImmersedBoundary ib(box, GetParam());
   auto pts = somePoints(-4.0);  // x from -0.7 to 13.7: across both periodic ends
   std::vector<Vec3> F;
@@ -103,12 +116,8 @@ TEST(AxisStencil, WrapsUnwrappedPeriodicPositions) {
 // from them after the fluid step: the same bits as from the points, across the
 // periodic ends and next to a wall.
 TEST(ImmersedBoundary, SharedStencilsGiveTheSameBitsAsPoints) {
-  boundary::Box box = boundary::periodicBox(12, 10, 12);
-  box.axes[2].kind = boundary::AxisKind::Walls;
-  box.axes[2].high_wall_velocity = {0.01, 0, 0};
-  lattice::FluidParams fp;
-  fp.force_field = true;
-  auto fluid = lattice::Fluid::create(box, fp);
+  const boundary::Box box = zWalls(12, 10, 12, {0, 0, 0}, {0.01, 0, 0});
+  auto fluid = withForceField(box);
   fluid->initialise([](long x, long y, long z, double& rho, Vec3& u) {
     rho = 1 + 1e-3 * std::sin(0.5 * x);
     u = {1e-3 * std::cos(0.3 * y + 0.2 * z), 2e-4 * x, -1e-4 * z};
@@ -143,12 +152,8 @@ TEST(ImmersedBoundary, SharedStencilsGiveTheSameBitsAsPoints) {
 }
 
 TEST(ImmersedBoundary, NextToAWallUsesWallVelocityAndReportsDroppedForce) {
-  boundary::Box box = boundary::periodicBox(8, 8, 8);
-  box.axes[2].kind = boundary::AxisKind::Walls;
-  box.axes[2].low_wall_velocity = {0.02, 0, 0};
-  lattice::FluidParams fp;
-  fp.force_field = true;
-  auto fluid = lattice::Fluid::create(box, fp);
+  const boundary::Box box = zWalls(8, 8, 8, {0.02, 0, 0});
+  auto fluid = withForceField(box);
   fluid->initialise([](long, long, long, double& rho, Vec3& u) { rho = 1; u = {0, 0, 0}; });
   ImmersedBoundary ib(box, Kernel::ThreePoint);
   std::vector<Vec3> U;
