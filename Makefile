@@ -32,6 +32,7 @@ validate: build
 	$(BUILD)/softpair validate membrane --json > $(BUILD)/validate_membrane.json
 	$(BUILD)/softpair validate capsule-shear --json > $(BUILD)/validate_capsule_shear.json
 	$(BUILD)/softpair validate shear-pair --json > $(BUILD)/validate_shear_pair.json
+	$(BUILD)/softpair validate duct-migration --json > $(BUILD)/validate_duct_migration.json
 
 # The main job on a shipped scene: one capsule in shear (HDF5 + CSV + plot),
 # then the capsule-free duct profile.

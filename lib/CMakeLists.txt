@@ -7,6 +7,7 @@ add_library(softpair_lib STATIC
   coupling/kernels.cpp
   analysis/curve.cpp
   analysis/duct_flow.cpp
+  analysis/duct_migration_summary.cpp
   analysis/fit.cpp
   analysis/migration.cpp
   analysis/shear_pair.cpp

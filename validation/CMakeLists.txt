@@ -6,6 +6,7 @@ add_library(softpair_validation STATIC
   capsule_shear/capsule_shear_rung.cpp
   membrane/membrane_rung.cpp
   shear_pair/shear_pair_rung.cpp
+  duct_migration/duct_migration_rung.cpp
 )
 # Checkers read the digitised reference data shipped under data/reference.
 target_compile_definitions(softpair_validation PRIVATE SOFTPAIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -50,7 +50,7 @@ std::string Report::toText() const {
   return o.str();
 }
 
-std::vector<std::string> rungNames() { return {"fluid", "membrane", "capsule-shear", "shear-pair"}; }
+std::vector<std::string> rungNames() { return {"fluid", "membrane", "capsule-shear", "shear-pair", "duct-migration"}; }
 
 Report runRung(const std::string& rung, bool quick) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -59,6 +59,7 @@ Report runRung(const std::string& rung, bool quick) {
   else if (rung == "membrane") r = runMembraneRung(quick);
   else if (rung == "capsule-shear") r = runCapsuleShearRung(quick);
   else if (rung == "shear-pair") r = runShearPairRung(quick);
+  else if (rung == "duct-migration") r = runDuctMigrationRung(quick);
   else {
     std::string known;
     for (const auto& n : rungNames()) known += (known.empty() ? "" : ", ") + n;

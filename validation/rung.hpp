@@ -27,7 +27,7 @@ struct Report {
   std::string toText() const;
 };
 
-// Runs a rung by name ("fluid", "membrane", "capsule-shear", "shear-pair"); throws std::invalid_argument for unknown rungs.
+// Runs a rung by name ("fluid", "membrane", "capsule-shear", "shear-pair", "duct-migration"); throws std::invalid_argument for unknown rungs.
 Report runRung(const std::string& rung, bool quick);
 std::vector<std::string> rungNames();
 
@@ -45,5 +45,6 @@ Report runFluidRung(bool quick);
 Report runCapsuleShearRung(bool quick);
 Report runMembraneRung(bool quick);
 Report runShearPairRung(bool quick);
+Report runDuctMigrationRung(bool quick);
 
 }  // namespace softpair::validation

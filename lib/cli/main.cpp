@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "analysis/duct_migration_summary.hpp"
 #include "analysis/shear_pair_summary.hpp"
 #include "cli/args.hpp"
 #include "io/json.hpp"
@@ -43,19 +45,20 @@ commands:
              --half: its half y >= 0 by symmetry; --compare-half: whole and
              half alternately (--repetitions rounds), with the median ratios
   validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
-             rungs: fluid, membrane, capsule-shear, shear-pair
+             rungs: fluid, membrane, capsule-shear, shear-pair, duct-migration
   run        run a scene: run SCENE.toml [--out DIR] [--set section.key=value ...] [--no-csv]
              or continue one: run --resume DIR (SIGINT/SIGTERM checkpoint and stop, exit 4)
              --checkpoint-seconds S   wall time between checkpoints (default 300; 0 = every output)
   sweep      run a figure's run table: sweep SWEEP.toml [--tier T] [--out DIR] [-j N]
-             [--checkpoint-seconds S] [--list] [--no-post] (reproductions/README.md):
+             [--checkpoint-seconds S] [--list] [--no-post] [--only P,...] (reproductions/README.md):
              reuses finished runs, resumes interrupted ones, starts missing ones,
              then post-processes; exit 3 if runs failed, 4 if interrupted
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
-  analyse    post-process finished runs: analyse shear-pair|speed-accuracy --out DIR RUN_DIR...
+  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration --out DIR RUN_DIR...
              [--reference CSV --reference-run NAME --reference-strain-max S]
+             (duct-migration: --reference-run NAME adds errors against that run)
   version    print the git commit and build
 )";
 
@@ -239,6 +242,15 @@ int sweepCommand(cli::Args& a) {
   if (opt.checkpoint_seconds < 0) throw std::invalid_argument("--checkpoint-seconds must be >= 0");
   opt.list = a.flag("list");
   opt.post = !a.flag("no-post");
+  if (const auto given = a.value("only")) {
+    const std::string& only = *given;
+    std::stringstream list(only + ",");  // the trailing comma ends the last pattern
+    for (std::string p; std::getline(list, p, ',');) {
+      if (p.empty()) throw std::invalid_argument("--only: an empty pattern (give NAME[,NAME...], shell patterns allowed)");
+      opt.only.push_back(p);
+    }
+    if (only.empty() || only.back() == ',') throw std::invalid_argument("--only: an empty pattern (give NAME[,NAME...], shell patterns allowed)");
+  }
   const auto files = a.positionals();
   a.finish();
   if (files.size() != 1) throw std::invalid_argument("sweep needs exactly one sweep file (e.g. reproductions/fig02/sweep.toml)");
@@ -289,7 +301,7 @@ int analyse(cli::Args& a) {
   const std::string out = a.text("out", "");
   auto args = a.positionals();
   a.finish();
-  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair or speed-accuracy");
+  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy or duct-migration");
   const std::string kind = args.front();
   args.erase(args.begin());
   if (out.empty()) throw std::invalid_argument("analyse " + kind + " needs --out DIR");
@@ -304,6 +316,16 @@ int analyse(cli::Args& a) {
                 s.all_expected ? "every outcome as the paper reports" : "SOME OUTCOMES DIFFER FROM THE PAPER", out.c_str());
     return 0;
   }
+  if (kind == "duct-migration") {
+    analysis::DuctMigrationOptions opt;
+    opt.reference_run = ref.run;
+    const auto s = analysis::summariseDuctMigration(runs, opt);
+    io::writeTextAtomically(out + "/summary.json", s.json);
+    if (!opt.reference_run.empty()) io::writeTextAtomically(out + "/errors.dat", s.table);
+    std::printf("duct-migration: %zu runs, %d at an equilibrium, %d of them on a symmetry line, %d failed -> %s/summary.json\n",
+                runs.size(), s.reached, s.on_line, s.failed, out.c_str());
+    return 0;
+  }
   if (kind == "speed-accuracy") {
     if (ref.run.empty()) throw std::invalid_argument("analyse speed-accuracy needs --reference-run NAME");
     const auto s = analysis::summariseSpeedAccuracy(runs, ref.run, ref);
@@ -312,7 +334,7 @@ int analyse(cli::Args& a) {
     std::printf("speed-accuracy: %zu runs -> %s/speed_accuracy.json, speed_accuracy.dat\n", runs.size(), out.c_str());
     return 0;
   }
-  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair or speed-accuracy)");
+  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy or duct-migration)");
 }
 
 }  // namespace

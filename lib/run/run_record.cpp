@@ -43,6 +43,8 @@ RunRecord loadRunRecord(const std::string& dir) {
     r.wall_seconds = file.numberAttribute(file.hasAttribute("wall_seconds_total") ? "wall_seconds_total" : "wall_seconds");
   if (file.hasAttribute("steps_done")) r.steps = long(file.numberAttribute("steps_done"));
   if (file.hasAttribute("failure")) r.failure = file.stringAttribute("failure");
+  if (file.hasAttribute("stop_reason")) r.stop_reason = file.stringAttribute("stop_reason");
+  if (file.hasAttribute("stopped_at_time")) r.stopped_at_time = file.numberAttribute("stopped_at_time");
   for (std::size_t k = 0; k < r.scene.capsules.size(); ++k)
     r.capsules.push_back(io::readSeries(file, "capsule" + std::to_string(k)));
   return r;

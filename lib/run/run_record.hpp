@@ -22,6 +22,8 @@ struct RunRecord {
   std::string git_commit, build, failure;  // failure: empty unless the run stopped on one
   std::vector<std::string> git_commits;    // every build that contributed (git_commit: the last)
   std::string status;                      // finished | failed | interrupted (runStatus)
+  std::string stop_reason;                 // [run] stop_when decided it ("" = ran its full length)
+  double stopped_at_time = -1;             // scene time of that decision (-1: none)
   double threads = 0, wall_seconds = 0;    // wall_seconds: all invocations together
   double output_seconds = 0, checkpoint_seconds = 0;  // likewise (0 for runs that predate them)
   long steps = 0;

@@ -96,6 +96,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     cp.law = c.law == membrane::LawKind::NeoHookean ? membrane::ElasticLaw::neoHookean(d.kappa_s[k])
                                                     : membrane::ElasticLaw::skalak(d.kappa_s[k], c.kappa_alpha * d.kappa_s[k]);
     cp.kappa_b = d.kappa_b[k];
+    cp.kappa_v = d.kappa_v[k];
     int level = 0;
     while (20 * (1 << (2 * level)) < c.faces) ++level;
     const membrane::Vec3 centre(cx + c.position[0] * s.a, cy + c.position[1] * s.a,

@@ -1,6 +1,7 @@
 #include "run/sweep.hpp"
 
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/file.h>
@@ -256,7 +257,11 @@ SweepSpec loadSweep(const std::string& path) {
   if (const auto p = t.find("post"); p != t.end()) {
     if (!p->second.is_table()) r.bad("post", "must be a table [post]");
     const auto& pt = p->second.as_table();
-    r.onlyKeys(pt, "post", {"analyse", "plot"});
+    r.onlyKeys(pt, "post", {"analyse", "plot", "with_failed"});
+    if (const auto a = pt.find("with_failed"); a != pt.end()) {
+      if (!a->second.is_boolean()) r.bad("post.with_failed", "must be true or false");
+      s.post_with_failed = a->second.as_boolean();
+    }
     if (const auto a = pt.find("analyse"); a != pt.end()) s.analyse = r.strings(a->second, "post.analyse");
     if (const auto a = pt.find("plot"); a != pt.end()) s.plot = r.strings(a->second, "post.plot");
   }
@@ -448,7 +453,11 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
         moveAside(out, e, "interrupted without a checkpoint");
       }
     }
+    const bool selected = opt.only.empty() || std::any_of(opt.only.begin(), opt.only.end(), [&](const std::string& p) {
+                            return fnmatch(p.c_str(), e.row.name.c_str(), 0) == 0;
+                          });
     if (e.state == "finished") e.action = "reused";
+    else if (!selected) e.action = "";
     else if (e.state == "interrupted") e.action = "resume";
     else if (e.state == "missing") e.action = "start";
     if (e.state == "finished" && !opt.list) fs::remove(checkpointPath(e.dir));  // kept by a run finished elsewhere
@@ -468,7 +477,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> walls_here;  // wall times of runs finished by this sweep
   const auto report = [&] {
-    int done = 0, failed = 0, running = 0, pending = 0, other = 0;
+    int done = 0, failed = 0, running = 0, pending = 0, other = 0, unselected = 0;
     double recorded = 0;
     int n_recorded = 0;
     for (const auto& e : runs) {
@@ -478,6 +487,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
       } else if (e.state == "failed") ++failed;
       else if (e.state == "running") ++running;
       else if (e.action == "start" || e.action == "resume") ++pending;
+      else if (!opt.only.empty()) ++unselected;
       else ++other;
     }
     // Time left: the mean wall time of runs finished here (else of the
@@ -497,7 +507,8 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     }
     std::fprintf(stderr, "sweep %s/%s: %d done, %d failed, %d running, %d pending of %zu%s; %s elapsed, about %s left\n",
                  fs::path(spec.dir).filename().c_str(), tier.c_str(), done, failed, running, pending, runs.size(),
-                 other ? (", " + std::to_string(other) + " stopped").c_str() : "",
+                 (std::string(other ? ", " + std::to_string(other) + " stopped" : "") +
+                  (unselected ? ", " + std::to_string(unselected) + " not selected (--only)" : "")).c_str(),
                  minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str(), eta.c_str());
   };
   for (const auto& e : runs)
@@ -576,7 +587,9 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     writeStatus();
   }
   writeStatus();
-  const bool all_finished = std::all_of(runs.begin(), runs.end(), [](const Entry& e) { return e.state == "finished"; });
+  const bool all_finished = std::all_of(runs.begin(), runs.end(), [&](const Entry& e) {
+    return e.state == "finished" || (spec.post_with_failed && e.state == "failed");
+  });
   if (g_sweep_stop) {
     std::fprintf(stderr, "sweep: interrupted; run the same command again to go on\n");
     return 4;
@@ -584,8 +597,14 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   if (!all_finished) {
     const bool failed = std::any_of(runs.begin(), runs.end(), [](const Entry& e) { return e.state == "failed"; });
     std::fprintf(stderr, "sweep: not every run finished (%s); post-processing skipped (%s)\n",
-                 failed ? "failures are kept, not re-run" : "see above", status_path.c_str());
-    return crashed ? 1 : failed ? 3 : 4;
+                 failed && !spec.post_with_failed ? "failures are kept, not re-run" : "see above", status_path.c_str());
+    if (crashed) return 1;
+    if (failed && !spec.post_with_failed) return 3;
+    // --only: the selected rows are done; the others were never asked for.
+    const bool selected_done = !opt.only.empty() && std::none_of(runs.begin(), runs.end(), [](const Entry& e) {
+      return e.state == "running" || e.state == "interrupted" || e.state == "crashed";
+    });
+    return selected_done ? 0 : 4;
   }
   if (!opt.post) return 0;
   const std::map<std::string, std::string> vars = {{"dir", spec.dir}, {"out", out}, {"tier", tier}};

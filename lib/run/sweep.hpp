@@ -33,6 +33,10 @@ struct SweepSpec {
   std::vector<SweepRow> rows;            // product rows first (first axis outermost), then `rows`, then `table`
   std::vector<std::string> analyse;      // arguments of `softpair analyse` (before --out and the run dirs)
   std::vector<std::string> plot;         // a command run in the output folder after the analysis
+  // [post] with_failed = true: post-process when every run has ended, failed
+  // ones included (a stability map, a figure where some settings blow up);
+  // the analysis reports their reasons. Default false: failures skip it.
+  bool post_with_failed = false;
   const std::vector<std::string>& tier(const std::string& name) const;  // throws naming the tier
 };
 
@@ -47,6 +51,9 @@ struct SweepOptions {
   int jobs = 1;                    // runs side by side
   double checkpoint_seconds = 300; // passed to every run
   bool list = false;               // only print each row's state and overrides
+  // --only P[,P...]: start or resume only the rows whose names match one of
+  // these shell patterns (fnmatch); the others are read, not run.
+  std::vector<std::string> only;
   bool post = true;                // run the analysis and the plot when every run is finished
   std::string executable = "/proc/self/exe";
 };

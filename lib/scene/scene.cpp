@@ -213,7 +213,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
       if (!cv.is_table()) bad(sec, "must be a table");
       const Table& c = cv.as_table();
       const std::string group = s.kind == Kind::Shear ? "Ca" : "La";
-      onlyKeys(c, sec, {"law", group, "kappa_alpha", "kappa_b", "faces", "position"});
+      onlyKeys(c, sec, {"law", group, "kappa_alpha", "kappa_b", "kappa_v", "faces", "position"});
       CapsuleSpec cs;
       cs.law = membrane::parseLawKind(text(c, sec, "law", "skalak", {"skalak", "neo-hookean"}));
       cs.softness = number(c, sec, group, 0, true, 0, 1e6, true);
@@ -221,6 +221,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
       if (cs.law == membrane::LawKind::NeoHookean && c.find("kappa_alpha") != c.end())
         bad(sec + ".kappa_alpha", "not defined for the neo-Hookean law");
       cs.kappa_b = number(c, sec, "kappa_b", 0, false, 0, 10);
+      cs.kappa_v = number(c, sec, "kappa_v", 0, false, 0, 1e4);
       const double faces = number(c, sec, "faces", 1280, false, 20, 20 * 4096);
       int level = 0;
       while (20.0 * std::pow(4.0, level) < faces) ++level;
@@ -336,6 +337,7 @@ Derived derive(const Scene& s) {
                                             : c.softness * d.nu * d.nu / s.a;         // eq. (7)
     d.kappa_s.push_back(ks);
     d.kappa_b.push_back(c.kappa_b * ks * s.a * s.a);
+    d.kappa_v.push_back(c.kappa_v * ks / s.a);
     int level = 0;
     while (20 * (1 << (2 * level)) < c.faces) ++level;
     d.mesh_edge.push_back(membrane::meanEdgeLength(membrane::icosphere(level, s.a)));
@@ -389,7 +391,8 @@ std::string Derived::describe(const Scene& s) const {
     << "  time        " << time_unit_steps << " steps per " << (s.kind == Kind::Shear ? "strain unit" : "advection time")
     << "; run " << total_steps << " steps, output every " << output_steps << "\n";
   for (std::size_t k = 0; k < kappa_s.size(); ++k)
-    o << "  capsule " << k << "   kappa_s = " << kappa_s[k] << ", kappa_b = " << kappa_b[k] << ", " << s.capsules[k].faces
+    o << "  capsule " << k << "   kappa_s = " << kappa_s[k] << ", kappa_b = " << kappa_b[k]
+      << (kappa_v[k] > 0 ? ", kappa_v = " + std::to_string(kappa_v[k]) : "") << ", " << s.capsules[k].faces
       << " faces, mean edge " << mesh_edge[k] << " dx\n";
   o << "  memory      " << memory_bytes / 1e9 << " GB\n"
     << "  cost        " << latticeNodes() * double(total_steps) / 1e12 << " x 10^12 node updates\n";

@@ -23,6 +23,10 @@ struct CapsuleSpec {
   double softness = 0;          // Ca (shear, paper eq. 6) or La (duct, eq. 7)
   double kappa_alpha = 2;       // reduced dilation modulus (Skalak only)
   double kappa_b = 0;           // reduced bending modulus kb/(ks a^2)
+  // Reduced volume modulus kV a / ks of the penalty E = kV (V - V0)^2 / (2 V0)
+  // (membrane/volume.hpp). 0 (the default, as the paper): none. The IB lets
+  // a capsule lose volume slowly (pitfalls.md); the penalty holds it.
+  double kappa_v = 0;
   int faces = 1280;             // 20 * 4^k
   std::array<double, 3> position{0, 0, 0};  // centre, in units of a, from the box centre
 };
@@ -72,7 +76,7 @@ struct Derived {
   double time_unit_steps = 0;  // lattice steps per unit of scene time (1/gamma_dot or t_ad)
   long total_steps = 0, output_steps = 0;
   long snapshot_outputs = 0;  // a snapshot every this many outputs (0 = none)
-  std::vector<double> kappa_s, kappa_b;  // per capsule, lattice units
+  std::vector<double> kappa_s, kappa_b, kappa_v;  // per capsule, lattice units
   std::vector<double> mesh_edge;         // mean edge length per capsule, lattice spacings
   double memory_bytes = 0;
   std::vector<std::string> warnings;

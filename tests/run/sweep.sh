@@ -125,6 +125,18 @@ log=$(md5sum < "$work/badout/blowup/log.txt")
 "$sp" sweep "$work/bad/sweep.toml" --tier t --out "$work/badout" > "$work/log8" 2>&1; rc=$?
 check "a failed run is not run again" '[ $rc -eq 3 ] && grep -q "blowup failed earlier (not run again)" "$work/log8" && ! grep -q "starting" "$work/log8" && [ "$log" = "$(md5sum < "$work/badout/blowup/log.txt")" ]'
 
+# [post] with_failed: the post-processing runs over the failed run too (a
+# stability map); exit 0 once it has. --only starts the selected rows only.
+sed 's/^\[tiers\]$/[post]\nwith_failed = true\nplot = ["sh", "-c", "ls > ran_post.txt"]\n[tiers]/' "$work/bad/sweep.toml" > "$work/bad/with_failed.toml"
+"$sp" sweep "$work/bad/with_failed.toml" --tier t --out "$work/badout" > "$work/log9" 2>&1; rc=$?
+check "[post] with_failed: post-processing over a failed run, exit 0" \
+  '[ $rc -eq 0 ] && grep -q "blowup failed earlier" "$work/log9" && grep -q "^blowup$" "$work/badout/ran_post.txt"'
+"$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/only" --only 'r[13]' > "$work/log10" 2>&1; rc=$?
+check "--only: the selected rows run, the others are left missing, exit 0, no post-processing" \
+  '[ $rc -eq 0 ] && [ "$(state "$work/only")" = "r1=finished r2=missing r3=finished" ] && grep -q "post-processing skipped" "$work/log10"'
+msg=$("$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/only" --only 'r1,' 2>&1); rc=$?
+check "--only with an empty pattern: exit 2, named" '[ $rc -eq 2 ] && grep -q -- "--only: an empty pattern" <<<"$msg"'
+
 # Generated table: cartesian product, first axis outermost, with an exclusion.
 cat > "$work/fig/product.toml" <<'TOML'
 scene = "scene.toml"

@@ -1,0 +1,158 @@
+// Rung "duct-migration": one Skalak capsule migrating in the square duct of
+// the paper's second benchmark (§3.2, Table 2, Fig. 4), run from the figure's
+// own scene (reproductions/fig04/scenes/capsule_square_duct.toml).
+//   quick: a = 5, 1280 faces, Re_c = 10, 150 t_ad per run (~1 min each):
+//     symmetry (a capsule released on a diagonal / a face axis stays on it)
+//     and the La trend's early sign (a soft capsule moves inward faster);
+//   full: to lateral equilibrium, La = 5 and 100 at a = 5 and 6: the stiff
+//     capsule settles farther from the centre (Schaaf & Stark 2017, paper
+//     §3.2) and each equilibrium moves by less than a stated amount between
+//     the two resolutions.
+// See README.md here for each case's reference, tolerance and measured numbers.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "analysis/duct_migration_summary.hpp"
+#include "analysis/migration.hpp"
+#include "rung.hpp"
+#include "run/run_record.hpp"
+#include "run/scene_run.hpp"
+#include "scene/scene.hpp"
+
+namespace softpair::validation {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Migration {
+  analysis::CrossSectionTrajectory t;  // / w
+  analysis::Equilibrium eq;
+  run::RunSummary summary;
+  std::string failure;
+};
+
+// One run of the Fig. 4 scene; (y, z) start in units of w.
+Migration migrate(const fs::path& dir, const std::string& a, double la, double y_w, double z_w, bool to_equilibrium,
+                  double advection_times) {
+  const std::string scene_file = std::string(SOFTPAIR_SOURCE_DIR) + "/reproductions/fig04/scenes/capsule_square_duct.toml";
+  const double w_over_a = 5;  // 2w = 10a (the scene's box)
+  std::vector<std::string> overrides = {"numerics.a=" + a, "capsule.0.faces=1280", "flow.Re_c=10",
+                                        fmt("capsule.0.La=%g", la),
+                                        fmt("capsule.0.position=[0.0, %.17g, %.17g]", y_w * w_over_a, z_w * w_over_a),
+                                        fmt("run.advection_times=%g", advection_times)};
+  if (!to_equilibrium) overrides.push_back("run.stop_when=\"never\"");
+  const scene::Scene s = scene::loadScene(scene_file, overrides);
+  const scene::Derived d = scene::derive(s);
+  run::RunOptions opt;
+  opt.overrides = overrides;
+  Migration m;
+  m.summary = run::runScene(s, d, dir.string(), opt);
+  m.failure = m.summary.failure;
+  const auto record = run::loadRunRecord(dir.string());
+  m.t = analysis::crossSectionTrajectory(record);
+  m.eq = analysis::findEquilibrium(m.t, analysis::runCriterion(record));
+  return m;
+}
+
+std::string where(const Migration& m) {
+  return fmt("(y, z) = (%.4f, %.4f)w at t = %.0f t_ad, %ld steps, %.0f s", m.t.y.back(), m.t.z.back(), m.t.t.back(),
+             m.summary.steps, m.summary.wall_seconds) +
+         (m.failure.empty() ? "" : ", failure: " + m.failure);
+}
+
+std::string equilibrium(const Migration& m) {
+  if (!m.eq.reached) return "no equilibrium; end " + where(m);
+  return fmt("equilibrium (%.4f, %.4f)w, r = %.4fw, %s (off by %.4fw), from t = %.0f t_ad; ", m.eq.y, m.eq.z, m.eq.r,
+             analysis::name(m.eq.type), m.eq.off_line, m.eq.t_reached) +
+         where(m);
+}
+
+}  // namespace
+
+Report runDuctMigrationRung(bool quick) {
+  Report rep;
+  rep.rung = "duct-migration";
+  rep.quick = quick;
+  const fs::path tmp = fs::temp_directory_path() / ("softpair_duct_migration_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  const std::string setup = "Skalak kappa_alpha = 2, kappa_b = 0.00287, Re_c = 10, square duct 10a x 10a x 40a, 1280 faces";
+  if (quick) {
+    const std::string a = "5";
+    const double T = 150;
+    // Symmetry: the duct and the flow are symmetric about the face axes and
+    // the diagonals, so is the icosphere about the coordinate planes (not
+    // about the diagonal planes: its y <-> z image is another mesh). A
+    // capsule on such a line has no force off it.
+    const Migration diag = migrate(tmp / "diagonal", a, 10, 0.3, 0.3, false, T);
+    double off_diag = 0;
+    for (std::size_t i = 0; i < diag.t.t.size(); ++i)
+      off_diag = std::max(off_diag, std::fabs(std::fabs(diag.t.y[i]) - std::fabs(diag.t.z[i])) / std::sqrt(2.0));
+    rep.cases.push_back({"diagonal_stays_on_diagonal_w", diag.failure.empty() ? off_diag : NAN, 5e-4,
+                         "symmetry of duct and flow about the diagonal y = z; tolerance 5e-4 w: the icosphere is not "
+                         "symmetric about that plane, which moved it 6.4e-5 w in 150 t_ad (a = 5, " + setup + ")",
+                         fmt("largest distance from the diagonal over %.0f t_ad: %.2e w; ", T, off_diag) + where(diag)});
+    const Migration face = migrate(tmp / "face", a, 10, 0.4, 0.0, false, T);
+    double off_face = 0;
+    for (double z : face.t.z) off_face = std::max(off_face, std::fabs(z));
+    rep.cases.push_back({"face_axis_stays_on_axis_w", face.failure.empty() ? off_face : NAN, 1e-6,
+                         "mirror symmetry about z = 0, which the lattice (the plane half-way between nodes) and the "
+                         "icosphere share: what is left is round-off (FP32 populations; measured 8.6e-9 w in 150 t_ad; "
+                         "a = 5, " + setup + ")",
+                         fmt("largest |z| over %.0f t_ad: %.2e w; ", T, off_face) + where(face)});
+    // The La trend (paper §3.2, Schaaf & Stark 2017): softer capsules settle
+    // nearer the centre. From the same start, the soft one's distance from
+    // the axis falls faster from the first t_ad on (its deformation-induced
+    // lift points inward); the quick rung checks that sign, the full rung the
+    // equilibria.
+    const Migration soft = migrate(tmp / "soft", a, 5, 0.4, 0.2, false, T);
+    const Migration stiff = migrate(tmp / "stiff", a, 100, 0.4, 0.2, false, T);
+    const double r_soft = std::hypot(soft.t.y.back(), soft.t.z.back());
+    const double r_stiff = std::hypot(stiff.t.y.back(), stiff.t.z.back());
+    const double margin = r_stiff - r_soft;  // > 0 expected
+    rep.cases.push_back({"soft_nearer_centre_than_stiff", soft.failure.empty() && stiff.failure.empty() ? -margin : NAN, 0.0,
+                         "paper section 3.2 / Schaaf & Stark (2017): the equilibrium moves away from the centre as La "
+                         "grows; here its early sign: r(La = 5) < r(La = 100) after 150 t_ad from (0.4, 0.2)w (a = 5, " +
+                             setup + "); error = r_soft - r_stiff",
+                         fmt("r(La = 5) = %.4fw, r(La = 100) = %.4fw after %.0f t_ad; start r = %.4fw", r_soft, r_stiff,
+                             T, std::hypot(0.4, 0.2))});
+  } else {
+    const std::vector<std::string> res = {"5", "6"};
+    std::vector<Migration> soft, stiff;
+    for (const auto& a : res) {
+      soft.push_back(migrate(tmp / ("soft_a" + a), a, 5, 0.4, 0.2, true, 3000));
+      stiff.push_back(migrate(tmp / ("stiff_a" + a), a, 100, 0.4, 0.2, true, 3000));
+    }
+    for (std::size_t k = 0; k < res.size(); ++k) {
+      const bool ok = soft[k].eq.reached && stiff[k].eq.reached;
+      rep.cases.push_back({"stiff_settles_farther_a" + res[k], ok ? soft[k].eq.r - stiff[k].eq.r : NAN, 0.0,
+                           "paper section 3.2 / Schaaf & Stark (2017): r_eq grows with La; La = 5 against La = 100 "
+                           "(a = " + res[k] + ", " + setup + "); error = r_eq(5) - r_eq(100)",
+                           "La = 5: " + equilibrium(soft[k]) + "; La = 100: " + equilibrium(stiff[k])});
+    }
+    for (const auto* set : {&soft, &stiff}) {
+      const auto& m = *set;
+      const bool ok = m[0].eq.reached && m[1].eq.reached;
+      const double shift = ok ? std::hypot(m[1].eq.y - m[0].eq.y, m[1].eq.z - m[0].eq.z) : NAN;
+      const char* la = set == &soft ? "5" : "100";
+      rep.cases.push_back({std::string("equilibrium_a5_vs_a6_la") + la + "_w", shift, 0.02,
+                           std::string("own convergence: the equilibrium at a = 5 against a = 6 (La = ") + la + ", " +
+                               setup + "); tolerance 0.02w, the symmetry-line tolerance Fig. 4 is judged by",
+                           "a = 5: " + equilibrium(m[0]) + "; a = 6: " + equilibrium(m[1])});
+      for (std::size_t k = 0; k < res.size(); ++k)
+        rep.cases.push_back({std::string("on_symmetry_line_la") + la + "_a" + res[k] + "_w",
+                             m[k].eq.reached ? m[k].eq.off_line : NAN, 0.02,
+                             "paper section 3.2: equilibria lie on the diagonals or the face axes by symmetry; "
+                             "tolerance 0.02w (issue 13)",
+                             equilibrium(m[k])});
+    }
+  }
+  fs::remove_all(tmp);
+  return rep;
+}
+
+}  // namespace softpair::validation
