@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py
 
-.PHONY: all deps build test validate demo bench clean fig2-speed
+.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability
 
 all: build
 
@@ -50,6 +50,10 @@ demo: build
 RES ?= default
 fig%: build
 	$(BUILD)/softpair sweep reproductions/fig$(shell printf %02d '$*')/sweep.toml --tier $(RES) -j $(JOBS)
+
+# The Re_c = 100 stability map of the Fig. 4 scene (reproductions/fig04/README.md).
+fig4-stability: build
+	$(BUILD)/softpair sweep reproductions/fig04/stability.toml -j $(JOBS)
 
 # The speed-accuracy study of the Fig. 2 scene (timed runs, one at a time, all threads).
 fig2-speed: build

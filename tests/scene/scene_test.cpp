@@ -72,6 +72,8 @@ TEST(Scene, ParsesTheShearExample) {
   EXPECT_NEAR(d.gamma_dot, 0.1 * (1.0 / 6) / 36, 1e-15);        // eq. (4)
   EXPECT_NEAR(d.kappa_s[0], (1.0 / 6) * d.gamma_dot * 6 / 0.05, 1e-15);  // eq. (6)
   EXPECT_NEAR(d.kappa_b[1], 0.00287 * d.kappa_s[1] * 36, 1e-15);
+  EXPECT_EQ(d.kappa_v[1], 0.0);  // no volume penalty unless asked for
+  EXPECT_NEAR(derive(parseScene(kShear, "shear.toml", {"capsule.1.kappa_v=2"})).kappa_v[1], 2 * d.kappa_s[1] / 6, 1e-15);
   EXPECT_EQ(d.total_steps, std::lround(2.0 / d.gamma_dot));
 }
 
@@ -160,6 +162,8 @@ TEST(Scene, EveryKeyIsChecked) {
       {&kDuct, "capsule.0.La=-1", "capsule.0.La"},
       {&kShear, "capsule.1.kappa_alpha=-2", "capsule.1.kappa_alpha"},
       {&kShear, "capsule.1.kappa_b=-0.1", "capsule.1.kappa_b"},
+      {&kDuct, "capsule.0.kappa_v=-1", "capsule.0.kappa_v"},
+      {&kDuct, "capsule.0.kappa_v=\"stiff\"", "capsule.0.kappa_v"},
       {&kShear, "capsule.1.faces=\"many\"", "capsule.1.faces"},
       {&kShear, "capsule.1.position=[0.0, 0.0]", "capsule.1.position"},
       {&kShear, "run.strain=\"long\"", "run.strain"},

@@ -43,6 +43,8 @@ Migration migrate(const fs::path& dir, const std::string& a, double la, double y
   const double w_over_a = 5;  // 2w = 10a (the scene's box)
   std::vector<std::string> overrides = {"numerics.a=" + a, "capsule.0.faces=1280", "flow.Re_c=10",
                                         fmt("capsule.0.La=%g", la),
+                                        // the figure's volume penalty, kV = 1000 rho nu^2 / a^2 (its sweep.toml)
+                                        fmt("capsule.0.kappa_v=%g", 1000 / la),
                                         fmt("capsule.0.position=[0.0, %.17g, %.17g]", y_w * w_over_a, z_w * w_over_a),
                                         fmt("run.advection_times=%g", advection_times)};
   if (!to_equilibrium) overrides.push_back("run.stop_when=\"never\"");
