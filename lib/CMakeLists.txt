@@ -11,6 +11,7 @@ add_library(softpair_lib STATIC
   analysis/migration.cpp
   analysis/shear_pair.cpp
   analysis/shear_pair_summary.cpp
+  analysis/stokes_drag.cpp
   io/checkpoint.cpp
   io/hdf5_series.cpp
   io/snapshots.cpp

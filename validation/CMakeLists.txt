@@ -11,3 +11,8 @@ add_library(softpair_validation STATIC
 target_compile_definitions(softpair_validation PRIVATE SOFTPAIR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(softpair_validation PUBLIC ${CMAKE_SOURCE_DIR}/validation)
 target_link_libraries(softpair_validation PUBLIC softpair_lib)
+
+# The hydrodynamic radius of a capsule from its settling speed (issue 15;
+# capsule_shear/radius/README.md). A study tool, not a rung.
+add_executable(capsule_settle capsule_shear/radius/settle.cpp)
+target_link_libraries(capsule_settle PRIVATE softpair_lib)

@@ -1,5 +1,6 @@
 #include "run/capsule_flow.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -20,6 +21,37 @@ CapsuleFlow::CapsuleFlow(std::unique_ptr<lattice::Fluid> fluid, std::vector<memb
         walled[a][side] = b.kind(a, side) == boundary::FaceKind::BounceBack;
     walls_ = membrane::latticeWalls(walled, b.nodes);
   }
+  if (!params_.capsule_force.empty()) {
+    if (params_.capsule_force.size() != capsules_.size())
+      throw std::invalid_argument("capsule_force: one force per capsule needed, got " +
+                                  std::to_string(params_.capsule_force.size()) + " for " +
+                                  std::to_string(capsules_.size()) + " capsules");
+    // Without the counter-force the box would gain momentum without bound.
+    const lattice::Vec3 want = counterForceDensity(params_.capsule_force, fluid_->box());
+    const auto& have = fluid_->params().body_force;
+    double scale = 0;
+    for (int a = 0; a < 3; ++a) scale = std::max(scale, std::fabs(want[a]));
+    for (int a = 0; a < 3; ++a)
+      if (std::fabs(have[a] - want[a]) > 1e-12 * scale)
+        throw std::invalid_argument("capsule_force: the fluid's body force must be the counter-force " +
+                                    std::to_string(want[a]) + " along " + boundary::axisName(a) +
+                                    " (run::counterForceDensity), got " + std::to_string(have[a]));
+    externalForce_.resize(capsules_.size());
+    for (std::size_t c = 0; c < capsules_.size(); ++c) {
+      const auto& m = capsules_[c].restMesh();
+      std::vector<double> area(m.vertices.size(), 0.0);
+      double total = 0;
+      for (const auto& f : m.faces) {
+        const double A = 0.5 * membrane::faceNormal(m.vertices, f).norm();
+        for (int i : f) area[i] += A / 3;
+        total += A;
+      }
+      const auto& F = params_.capsule_force[c];
+      externalForce_[c].resize(area.size());
+      for (std::size_t v = 0; v < area.size(); ++v)
+        externalForce_[c][v] = membrane::Vec3(F[0], F[1], F[2]) * (area[v] / total);
+    }
+  }
   energies_.resize(capsules_.size());
   meanVelocity_.assign(capsules_.size(), coupling::Vec3{0, 0, 0});
   forces_.resize(capsules_.size());
@@ -33,6 +65,14 @@ double secondsSince(std::chrono::steady_clock::time_point& t) {
   return s;
 }
 }  // namespace
+
+lattice::Vec3 counterForceDensity(const std::vector<coupling::Vec3>& capsule_force, const boundary::Box& box) {
+  lattice::Vec3 g{0, 0, 0};
+  const double nodes = double(box.nodes[0]) * double(box.nodes[1]) * double(box.nodes[2]);
+  for (const auto& F : capsule_force)
+    for (int a = 0; a < 3; ++a) g[a] -= F[a] / nodes;
+  return g;
+}
 
 std::vector<std::vector<membrane::Vec3>> CapsuleFlow::positions() const {
   std::vector<std::vector<membrane::Vec3>> x;
@@ -92,6 +132,8 @@ void CapsuleFlow::step() {
     try {
       energies_[c] = capsules_[c].addForces(f);
       if (!walls_.empty()) membrane::addWallRepulsion(capsules_[c].positions(), walls_, params_.wall, f);
+      if (!externalForce_.empty())
+        for (std::size_t v = 0; v < f.size(); ++v) f[v] += externalForce_[c][v];
     } catch (const membrane::ElementError& e) {
       failure[c] = "capsule " + std::to_string(c) + ": element " + std::to_string(e.element()) + " is " +
                    (e.state() == membrane::ElementState::Inverted ? "inverted" : "degenerate") + " at step " +

@@ -19,6 +19,7 @@
 #include "coupling/immersed_boundary.hpp"
 #include "lattice/fluid.hpp"
 #include "membrane/capsule.hpp"
+#include "membrane/mesh.hpp"
 #include "membrane/repulsion.hpp"
 
 namespace softpair::run {
@@ -38,7 +39,19 @@ struct CapsuleFlowParams {
   bool wall_repulsion = false;
   membrane::RepulsionParams wall{};
   double max_vertex_step = 0.5;  // lattice spacings per step before the run is stopped
+  // External force on each capsule (total, lattice units; empty = none, else
+  // one per capsule), shared among its vertices by their rest areas: a uniform
+  // traction, which is what a translating Stokes sphere feels, so a stiff
+  // capsule settles without being deformed by its own load. The fluid must
+  // carry the opposite total as its uniform body force (counterForceDensity):
+  // the total momentum then stays zero, the frame of the periodic-array drag
+  // laws (Hasimoto 1959, Sangani & Acrivos 1982). The constructor checks it.
+  std::vector<coupling::Vec3> capsule_force;
 };
+
+// The uniform fluid force density that balances the capsules' external forces
+// over the nodes of `box` (every node is fluid: walls live in the halo).
+lattice::Vec3 counterForceDensity(const std::vector<coupling::Vec3>& capsule_force, const boundary::Box& box);
 
 class CapsuleFlow {
  public:
@@ -81,6 +94,7 @@ class CapsuleFlow {
   CapsuleFlowParams params_;
   coupling::ImmersedBoundary ib_;
   std::vector<membrane::CapsuleEnergies> energies_;
+  std::vector<std::vector<membrane::Vec3>> externalForce_;  // per capsule and vertex (empty: none)
   std::vector<coupling::Vec3> meanVelocity_;
   coupling::Vec3 dropped_{0, 0, 0};
   PhaseTimes times_{};

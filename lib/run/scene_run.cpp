@@ -100,7 +100,8 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     while (20 * (1 << (2 * level)) < c.faces) ++level;
     const membrane::Vec3 centre(cx + c.position[0] * s.a, cy + c.position[1] * s.a,
                                 cz + c.position[2] * s.a);
-    caps.emplace_back(membrane::icosphere(level, s.a, centre), cp);
+    // kappa_s and kappa_b above come from the nominal a; only the mesh shrinks.
+    caps.emplace_back(membrane::icosphere(level, s.meshRadius(), centre), cp);
   }
   CapsuleFlowParams params;
   params.kernel = s.kernel;

@@ -183,7 +183,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
 
   const Table& nm = section(t, "numerics", false);
   onlyKeys(nm, "numerics", {"a", "tau", "collision", "precision", "kernel", "trt_magic", "max_mach",
-                                   "wall_repulsion", "symmetry"});
+                                   "wall_repulsion", "symmetry", "hydrodynamic_radius_correction"});
   s.a = number(nm, "numerics", "a", 8, false, 2, 256);
   s.fluid.tau = number(nm, "numerics", "tau", 1.0, false, 0.5, 100, true);
   s.fluid.collision = lattice::parseCollision(text(nm, "numerics", "collision", "bgk", {"bgk", "trt"}));
@@ -192,6 +192,13 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   s.kernel = coupling::parseKernel(text(nm, "numerics", "kernel", "3pt", {"2pt", "3pt", "4pt"}));
   s.wall_repulsion = flag(nm, "numerics", "wall_repulsion", false);
   s.symmetry_y = text(nm, "numerics", "symmetry", "none", {"none", "y"}) == "y";
+  // The IB widens a capsule by about half a lattice spacing (3-point kernel:
+  // validation/capsule_shear/radius/README.md); a correction beyond the 4-point
+  // kernel's half-width (2 dx) or a fifth of a is no correction but a new radius.
+  s.radius_correction = number(nm, "numerics", "hydrodynamic_radius_correction", 0, false, 0, 2);
+  if (s.radius_correction > 0.2 * s.a)
+    bad("numerics.hydrodynamic_radius_correction",
+        "value " + std::to_string(s.radius_correction) + " dx exceeds a/5 = " + std::to_string(0.2 * s.a) + " dx");
   // max_mach: tau becomes an upper bound, lowered so that the flow's velocity
   // scale stays at Ma <= max_mach. At fixed Re the velocity scale grows as 1/a,
   // so reduced resolutions keep the paper's Mach number instead of raising it.
@@ -338,7 +345,7 @@ Derived derive(const Scene& s) {
     d.kappa_b.push_back(c.kappa_b * ks * s.a * s.a);
     int level = 0;
     while (20 * (1 << (2 * level)) < c.faces) ++level;
-    d.mesh_edge.push_back(membrane::meanEdgeLength(membrane::icosphere(level, s.a)));
+    d.mesh_edge.push_back(membrane::meanEdgeLength(membrane::icosphere(level, s.meshRadius())));
     if (d.mesh_edge.back() > 2.0) bad(key + ".faces", "mesh edges " + std::to_string(d.mesh_edge.back()) + " dx > 2 dx: the IB leaks; use more faces");
     if (d.mesh_edge.back() > 1.3 || d.mesh_edge.back() < 0.35)
       d.warnings.push_back(key + ": mean mesh edge " + std::to_string(d.mesh_edge.back()) + " dx outside [0.35, 1.3]");
@@ -379,6 +386,9 @@ std::string Derived::describe(const Scene& s) const {
     << " dx, tau = " << s.fluid.tau << " (nu = " << nu << "), " << lattice::name(s.fluid.collision) << ", "
     << lattice::name(s.fluid.precision) << ", IB kernel " << coupling::name(s.kernel)
     << (s.wall_repulsion ? ", wall repulsion" : "") << "\n";
+  if (s.radius_correction > 0)
+    o << "  radius      meshes at a - " << s.radius_correction << " = " << s.meshRadius()
+      << " dx (hydrodynamic radius correction; Ca, La, kappa_b on the nominal a)\n";
   if (s.max_mach > 0) o << "  tau         capped so that Ma <= max_mach = " << s.max_mach << "\n";
   if (s.kind == Kind::Shear)
     o << "  flow        Re_p = " << s.reynolds << ": gamma_dot = " << gamma_dot << ", walls at +-" << wall_speed << "\n";

@@ -38,6 +38,12 @@ struct Scene {
   coupling::Kernel kernel = coupling::Kernel::ThreePoint;
   double max_mach = 0;                 // [numerics] max_mach: tau lowered to keep Ma <= this (0 = off)
   bool wall_repulsion = false;         // [numerics] wall_repulsion: vertex-wall repulsion (off, as in the paper)
+  // [numerics] hydrodynamic_radius_correction = delta (lattice spacings, 0 =
+  // off, as in the paper): meshes are built at radius a - delta, so that a
+  // capsule whose IB interface widens it by delta has the nominal hydrodynamic
+  // radius a. Everything derived from a (Ca, La, kappa_b, Re, positions, box)
+  // stays defined on the nominal a. See meshRadius().
+  double radius_correction = 0;
   // [numerics] symmetry = "y": simulate the half y >= 0 of a scene that is
   // mirror-symmetric about the plane y = 0 (every capsule centred on it),
   // with a symmetry face there (and, across a periodic y, at y = L_y/2 too).
@@ -51,6 +57,8 @@ struct Scene {
   double stop_window = 50;    // lateral_equilibrium: settled for this long (scene time unit)
   double stop_speed = 1e-4;   // ... with the lateral speed at most this (a per scene time unit)
   std::string source;       // the scene text as read, for provenance
+  // The radius the capsule meshes are built at: a - radius_correction.
+  double meshRadius() const { return a - radius_correction; }
 };
 
 // Parses scene text; `overrides` are "section.key=value" or

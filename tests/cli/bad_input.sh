@@ -26,4 +26,7 @@ expect "unknown command 'frobnicate'" frobnicate
 expect "unknown validation rung 'nope'" validate nope
 expect "needs a value" bench --size
 expect "tau = 0.400000 must be > 1/2" demo --tau 0.4 --out /nonexistent/never-written
+# A scene key's refusal: the key named, exit 2, nothing run.
+scene=$(dirname "$0")/../../data/scenes/capsule_shear_reduced.toml
+expect "numerics.hydrodynamic_radius_correction" check "$scene" --set numerics.hydrodynamic_radius_correction=-1
 exit $fail

@@ -161,3 +161,48 @@ TEST(CapsuleFlow, WallRepulsionPushesACapsuleOffTheWall) {
 }
 
 }  // namespace
+
+// An external force on a capsule (CapsuleFlowParams::capsule_force) with its
+// counter-force on the fluid: the total momentum stays zero, and the capsule
+// settles at a speed the periodic-array Stokes drag explains with a radius
+// between the nominal a and a + 1 dx (the IB kernel's half-width bounds the
+// widening; without the counter-force or with a wrong share of the force the
+// speed misses the bracket). Refused without the counter-force.
+TEST(CapsuleFlow, ForcedCapsuleSettlesWithZeroTotalMomentum) {
+  const long n = 24;
+  const double a = 4, nu = 1.0 / 6, pi = 3.141592653589793;
+  const coupling::Vec3 F{0, 0, -2e-3};
+  {
+    std::vector<membrane::Capsule> caps;
+    caps.push_back(sphere(a, {11.5, 11.5, 11.5}, 1e-2));
+    run::CapsuleFlowParams p;
+    p.capsule_force = {F};
+    EXPECT_THROW(run::CapsuleFlow(periodicFluid(n, {0, 0, 0}), std::move(caps), p), std::invalid_argument);
+  }
+  lattice::FluidParams fp;
+  fp.force_field = true;
+  const auto box = boundary::periodicBox(n, n, n);
+  fp.body_force = run::counterForceDensity({F}, box);
+  auto fluid = lattice::Fluid::create(box, fp);
+  fluid->initialise([&](long, long, long, double& rho, lattice::Vec3& u) { rho = 1; u = {0, 0, 0}; });
+  std::vector<membrane::Capsule> caps;
+  caps.push_back(sphere(a, {11.5, 11.5, 11.5}, 1e-2));
+  run::CapsuleFlowParams p;
+  p.capsule_force = {F};
+  run::CapsuleFlow flow(std::move(fluid), std::move(caps), p);
+  flow.run(1000);  // about 11 viscous times of the box, L^2/(4 pi^2 nu)
+  double pz = 0;
+  for (long z = 0; z < n; ++z)
+    for (long y = 0; y < n; ++y)
+      for (long x = 0; x < n; ++x) pz += flow.fluid().density(x, y, z) * flow.fluid().velocity(x, y, z)[2];
+  const double U = -flow.meanVelocity()[0][2];
+  EXPECT_LT(std::fabs(pz), 1e-9 * U * double(n * n * n));
+  EXPECT_LT(std::fabs(flow.meanVelocity()[0][0]), 1e-6 * U);
+  auto drag = [&](double R) {  // 6 pi mu R U K(phi(R))
+    const double phi = 4 * pi * R * R * R / (3.0 * n * n * n);
+    const double c = std::cbrt(phi);
+    return 6 * pi * nu * R * U / (1 - 1.7601 * c + phi - 1.5593 * phi * phi);  // Hasimoto, 3 terms
+  };
+  EXPECT_GT(-F[2], drag(a));
+  EXPECT_LT(-F[2], drag(a + 1));
+}

@@ -155,6 +155,9 @@ TEST(Scene, EveryKeyIsChecked) {
       {&kShear, "numerics.trt_magic=0", "numerics.trt_magic"},
       {&kShear, "numerics.wall_repulsion=1", "numerics.wall_repulsion"},
       {&kShear, "numerics.wall_repulsion=\"yes\"", "numerics.wall_repulsion"},
+      {&kShear, "numerics.hydrodynamic_radius_correction=-0.4", "numerics.hydrodynamic_radius_correction"},
+      {&kShear, "numerics.hydrodynamic_radius_correction=true", "numerics.hydrodynamic_radius_correction"},
+      {&kShear, "numerics.hydrodynamic_radius_correction=1.5", "numerics.hydrodynamic_radius_correction"},  // > a/5 at a = 6
       {&kShear, "capsule.0.law=\"hooke\"", "capsule.0.law"},
       {&kShear, "capsule.0.Ca=\"soft\"", "capsule.0.Ca"},
       {&kDuct, "capsule.0.La=-1", "capsule.0.La"},
@@ -179,6 +182,22 @@ TEST(Scene, WallRepulsionIsOffUnlessAsked) {
   const Scene s = parseScene(kShear, "shear.toml", {"numerics.wall_repulsion=true"});
   EXPECT_TRUE(s.wall_repulsion);
   EXPECT_NE(derive(s).describe(s).find("wall repulsion"), std::string::npos);
+}
+
+// The radius correction shrinks only the meshes: kappa_s (from Ca on the
+// nominal a) and the lattice stay as they were.
+TEST(Scene, RadiusCorrectionShrinksOnlyTheMesh) {
+  const Scene plain = parseScene(kShear, "shear.toml");
+  EXPECT_EQ(plain.radius_correction, 0.0);
+  EXPECT_EQ(plain.meshRadius(), plain.a);
+  const Scene s = parseScene(kShear, "shear.toml", {"numerics.hydrodynamic_radius_correction=0.45"});
+  EXPECT_DOUBLE_EQ(s.meshRadius(), 6 - 0.45);
+  const Derived d0 = derive(plain), d = derive(s);
+  EXPECT_EQ(d.kappa_s, d0.kappa_s);
+  EXPECT_EQ(d.kappa_b, d0.kappa_b);
+  EXPECT_EQ(d.lattice, d0.lattice);
+  EXPECT_NEAR(d.mesh_edge[0] / d0.mesh_edge[0], (6 - 0.45) / 6, 1e-12);
+  EXPECT_NE(d.describe(s).find("meshes at a - 0.45"), std::string::npos);
 }
 
 TEST(Scene, RunLengthInSteps) {
