@@ -9,7 +9,7 @@
 //
 // usage: capsule_settle [--kernel 2pt|3pt|4pt] [--a A] [--box L/a] [--faces N]
 //                       [--re Re_S] [--ca Ca_S] [--precision fp64|fp32]
-//                       [--mesh-radius-offset D] [--max-steps N] [--tol T]
+//                       [--mesh-radius-offset D] [--max-steps N]
 // Re_S = U_S a / nu and Ca_S = mu U_S / kappa_s with U_S = F/(6 pi mu a), the
 // unbounded Stokes speed of the nominal sphere. --mesh-radius-offset D builds
 // the mesh at a - D (the scene option numerics.hydrodynamic_radius_correction).
@@ -31,7 +31,7 @@ using namespace softpair;
 
 int main(int argc, char** argv) {
   std::string kernel = "3pt", precision = "fp64";
-  double a = 8, box_in_a = 8, re = 0.01, ca = 1e-3, offset = 0, tol = 2e-5;
+  double a = 8, box_in_a = 8, re = 0.01, ca = 1e-3, offset = 0;
   long faces = 1280, max_steps = 200000;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -47,7 +47,6 @@ int main(int argc, char** argv) {
       else if (k == "--ca") ca = std::stod(v);
       else if (k == "--mesh-radius-offset") offset = std::stod(v);
       else if (k == "--max-steps") max_steps = std::stol(v);
-      else if (k == "--tol") tol = std::stod(v);
       else throw std::invalid_argument("unknown option " + k);
     }
     int level = 0;
@@ -77,46 +76,73 @@ int main(int argc, char** argv) {
     const auto& cap = flow.capsules()[0];
     const double V0 = cap.restVolume();
     // The slowest decaying mode of the periodic box relaxes in L^2/(4 pi^2 nu)
-    // steps: U is averaged over such chunks until two in a row agree to tol
-    // (the remaining exponential error is below that), at least 8 of them.
+    // steps: after 8 of those (transient below 4e-4) U is measured as the
+    // vertex-mean displacement over exactly one lattice spacing of travel divided
+    // by its steps. U oscillates by a few 0.1 % with the capsule's position on
+    // the lattice (period 1 dx); one full period averages that out. A slow
+    // decline of U afterwards (0.1 % per 3 dx travelled, a = 6) is why the
+    // window is the first period, not a long average.
     const long chunk = std::max(50L, std::lround(double(n) * n / (4 * pi * pi * nu)));
-    std::vector<double> history;
-    double U = 0, dvmax = 0;
+    auto meanZ = [&] {
+      double z = 0;
+      for (const auto& x : cap.positions()) z += x.z();
+      return z / double(cap.positions().size());
+    };
+    std::vector<double> history;  // mean U per chunk, transient included
+    double U = 0, dvmax = 0, u_lo = 1e300, u_hi = 0;
+    long window_steps = 0;
+    bool converged = false;
     const auto t0 = std::chrono::steady_clock::now();
-    while (flow.time() < max_steps) {
-      double s = 0;
-      for (long k = 0; k < chunk; ++k) {
-        flow.step();
-        s += -flow.meanVelocity()[0][2];
+    auto chunkStep = [&](double& s, long& k) {
+      flow.step();
+      s += -flow.meanVelocity()[0][2];
+      if (++k == chunk) {
+        history.push_back(s / chunk);
+        dvmax = std::max(dvmax, std::fabs(membrane::volumeMoments(cap.positions(), cap.restMesh().faces).volume / V0 - 1));
+        s = 0;
+        k = 0;
+        return true;
       }
-      history.push_back(s / chunk);
-      dvmax = std::max(dvmax, std::fabs(membrane::volumeMoments(cap.positions(), cap.restMesh().faces).volume / V0 - 1));
-      const std::size_t m = history.size();
-      if (m >= 8 && std::fabs(history[m - 1] - history[m - 2]) < tol * std::fabs(history[m - 1]) &&
-          std::fabs(history[m - 2] - history[m - 3]) < tol * std::fabs(history[m - 1]))
+      return false;
+    };
+    double s = 0;
+    long k = 0;
+    while (history.size() < 8 && flow.time() < max_steps) chunkStep(s, k);
+    const double z0 = meanZ();
+    const long t_start = flow.time();
+    const std::size_t h0 = history.size();
+    while (flow.time() < max_steps) {
+      if (chunkStep(s, k) && history.size() > h0) {
+        u_lo = std::min(u_lo, history.back());
+        u_hi = std::max(u_hi, history.back());
+      }
+      if (z0 - meanZ() >= 1.0) {
+        window_steps = flow.time() - t_start;
+        U = (z0 - meanZ()) / double(window_steps);
+        converged = true;
         break;
+      }
     }
-    U = history.back();
+    if (!converged) throw std::runtime_error("no lattice spacing travelled within --max-steps");
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double R = analysis::hydrodynamicRadius(F, U, nu, double(n));
     const double phi = 4 * pi * R * R * R / (3.0 * n * n * n);
     const auto m = membrane::volumeMoments(cap.positions(), cap.restMesh().faces);
     const auto td = membrane::taylorDeformation(m, membrane::Vec3(1, 0, 0), membrane::Vec3(0, 0, 1));
-    const bool converged = history.size() >= 3 &&
-                           std::fabs(history[history.size() - 1] - history[history.size() - 2]) < tol * U;
     std::printf("{\"kernel\": \"%s\", \"a\": %g, \"mesh_radius\": %g, \"box_nodes\": %ld, \"faces\": %ld, "
                 "\"precision\": \"%s\", \"tau\": %g, \"Re_S\": %g, \"Ca_S\": %g, \"force\": %.10g, "
                 "\"U_stokes_nominal\": %.10g, \"U\": %.10g, \"Re\": %.4g, \"R_eff\": %.6f, \"delta\": %.6f, "
                 "\"phi_eff\": %.6f, \"K_eff\": %.6f, \"K_nominal\": %.6f, \"D\": %.3e, \"max_volume_change\": %.3e, "
-                "\"steps\": %ld, \"chunk_steps\": %ld, \"converged\": %s, \"tol\": %g, \"U_history\": [",
+                "\"steps\": %ld, \"chunk_steps\": %ld, \"window_steps\": %ld, \"U_chunk_min\": %.10g, "
+                "\"U_chunk_max\": %.10g, \"U_history\": [",
                 kernel.c_str(), a, a - offset, n, faces, precision.c_str(), tau, re, ca, F, U_S, U, U * a / nu, R,
                 R - a, phi, analysis::periodicDragFactor(phi),
                 analysis::periodicDragFactor(4 * pi * a * a * a / (3.0 * n * n * n)), td.D, dvmax, flow.time(), chunk,
-                converged ? "true" : "false", tol);
+                window_steps, u_lo, u_hi);
     for (std::size_t k = 0; k < history.size(); ++k) std::printf("%s%.10g", k ? ", " : "", history[k]);
     std::printf("], \"wall_s\": %.1f, \"threads\": %d, \"git_commit\": \"%s\", \"build\": \"%s\"}\n", wall,
                 run::maxThreads(), run::gitCommit().c_str(), run::buildDescription().c_str());
-    return converged ? 0 : 3;
+    return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "capsule_settle: %s\n", e.what());
     return 2;
