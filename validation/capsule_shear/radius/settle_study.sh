@@ -25,13 +25,20 @@ declare -A cases=(
   [k3_a6_box12]="--kernel 3pt --a 6 --box 12"
   [k3_a6_box8_5120]="--kernel 3pt --a 6 --box 8 --faces 5120"
   [k3_a6_box8_re0.002]="--kernel 3pt --a 6 --box 8 --re 0.002"
+  # a = 12 with 5120 faces keeps the mesh edge of a = 6 with 1280 (0.9 dx): the
+  # second resolution at the same mesh-to-lattice ratio, for each kernel.
   [k3_a12_box8]="--kernel 3pt --a 12 --box 8 --faces 5120"
+  [k2_a12_box8]="--kernel 2pt --a 12 --box 8 --faces 5120"
+  [k4_a12_box8]="--kernel 4pt --a 12 --box 8 --faces 5120"
+  # The mesh edge of the shear rung's a = 8 runs (5120 faces, 0.6 dx).
+  [k3_a8_box8_5120]="--kernel 3pt --a 8 --box 8 --faces 5120"
   # The scene option numerics.hydrodynamic_radius_correction: the mesh at a - delta.
   [k3_a6_box8_corr0.45]="--kernel 3pt --a 6 --box 8 --mesh-radius-offset 0.45"
   [k3_a8_box8_corr0.45]="--kernel 3pt --a 8 --box 8 --mesh-radius-offset 0.45"
 )
 order=(k3_a6_box8 k2_a6_box8 k4_a6_box8 k3_a8_box8 k2_a8_box8 k4_a8_box8 k3_a6_box12 k3_a6_box8_5120
-       k3_a6_box8_re0.002 k3_a6_box8_corr0.45 k3_a8_box8_corr0.45 k3_a12_box8)
+       k3_a6_box8_re0.002 k3_a6_box8_corr0.45 k3_a8_box8_corr0.45 k3_a12_box8 k3_a8_box8_5120
+       k2_a12_box8 k4_a12_box8)
 [ $# -gt 0 ] && order=("$@")
 for c in "${order[@]}"; do
   [ -n "${cases[$c]+x}" ] || { echo "unknown case $c" >&2; exit 2; }
