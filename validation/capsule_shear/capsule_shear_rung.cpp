@@ -29,6 +29,9 @@ struct ShearCase {
   int icosphere;   // subdivision level: 3 -> 1280 faces, 4 -> 5120
   double box_in_a; // cubic box edge in units of a (walls in z)
   double strain;   // run length in gamma_dot t
+  // Averaging window for the steady D, in gamma_dot t; window_lo < 0: the last
+  // 20 % of the strain.
+  double window_lo = -1, window_hi = -1;
 };
 
 struct ShearResult {
@@ -79,14 +82,24 @@ ShearResult runShear(const ShearCase& sc) {
     vmax = std::max(vmax, std::fabs(m.volume / V0 - 1));
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // Steady value: mean over the last 20 % of the strain; drift: last minus that mean.
-  double s = 0, sa = 0;
-  int cnt = 0;
+  // Steady value: mean over the window (default the last 20 % of the strain);
+  // drift: last minus that mean, or with a window the mean of its second half
+  // against its first, relative (a plateau left mid-window shows there).
+  const double lo = sc.window_lo < 0 ? 0.8 * t.back() : sc.window_lo;
+  const double hi = sc.window_lo < 0 ? t.back() : sc.window_hi;
+  double s = 0, sa = 0, s1 = 0, s2 = 0;
+  int cnt = 0, c1 = 0, c2 = 0;
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= 0.8 * t.back()) { s += D[k]; sa += angle[k]; ++cnt; }
+    if (t[k] >= lo - 1e-9 && t[k] <= hi + 1e-9) {
+      s += D[k];
+      sa += angle[k];
+      ++cnt;
+      if (t[k] < 0.5 * (lo + hi)) s1 += D[k], ++c1;
+      else s2 += D[k], ++c2;
+    }
   r.D_steady = s / cnt;
   r.angle_deg = sa / cnt;
-  r.D_drift = std::fabs(D.back() - r.D_steady);
+  r.D_drift = sc.window_lo < 0 ? std::fabs(D.back() - r.D_steady) : std::fabs((s2 / c2) / (s1 / c1) - 1);
   r.volume_drift = vmax;
   r.steps = flow.time();
   r.nodes = n * n * n;
@@ -96,6 +109,85 @@ ShearResult runShear(const ShearCase& sc) {
 // Last value of a digitised curve (its steady state).
 double referenceSteady(const std::string& file) { return analysis::readCurveCsv(file).y.back(); }
 
+
+// The linear regime (issue 15; README "The effective radius"): at Ca = 0.003
+// small-deformation theory D = 25/4 Ca (Barthes-Biesel & Rallison 1981) is
+// exact up to O(Ca), and the capsule behaves as one of radius a + delta (the
+// IB's smeared interface): Ca_eff = Ca (1 + delta/a), so
+// D/(25/4 Ca) = r_inf (1 + delta/a). The steady D is the mean over the plateau
+// gamma_dot t in [0.5, 1.3]: before 0.5 the flow around the capsule is still
+// developing (viscous time Re_p/gamma_dot = 0.05 strain units, membrane
+// relaxation ~ Ca), and after about 1.5 a bending-free capsule at this Ca can
+// leave its plateau (buckling of the compressed equator, Lac et al. 2004;
+// design/pitfalls.md, "Capsules at very small Ca").
+constexpr double kLinearCa = 0.003, kPlateauLo = 0.5, kPlateauHi = 1.3;
+// The hydrodynamic radius excess of the 3-point kernel measured independently
+// from the settling speed of a stiff capsule in a periodic cube
+// (radius/README.md; data/results/capsule_shear/radius/settle/summary.json):
+// cases k3_a6_box8 (a = 6, 1280 faces) and k3_a12_box8 (a = 12, 5120 faces), both
+// with a mean mesh edge of 0.9 dx, as the rung's runs.
+constexpr double kDeltaSettleA6 = 0.449, kDeltaSettleA12 = 0.406;
+
+void linearRegimeCases(Report& rep, bool quick, double box) {
+  const double theory = 25.0 / 4 * kLinearCa;
+  auto ratio = [&](double a, int mesh, ShearResult& r) {
+    r = runShear({membrane::LawKind::NeoHookean, kLinearCa, a, mesh, box, kPlateauHi, kPlateauLo, kPlateauHi});
+    return r.D_steady / theory;
+  };
+  auto detail = [&](double a, int mesh, const ShearResult& r) {
+    return fmt("a = %g, %g faces: D = %.5f, D/(25/4 Ca) = %.4f (plateau drift %.1e), inclination %.1f deg, max "
+               "volume change %.1e, %g steps, %.0f s; ",
+               a, 20.0 * std::pow(4.0, mesh), r.D_steady, r.D_steady / theory, r.D_drift, r.angle_deg, r.volume_drift,
+               double(r.steps), r.wall_s);
+  };
+  if (quick) {
+    // One resolution: the ratio against 1 + delta/a with the settling delta.
+    // 1.5 %: the O(Ca) error of the theory at Ca = 0.003 (<= 0.5 %: R&P's
+    // D/(25/4 Ca) is 0.96 at Ca = 0.025), the 10a box's confinement (+0.4-0.5 %,
+    // box study at a = 6, README), delta's own spread of +-0.02 dx (box, Re and
+    // lattice-position checks of the settling study: 0.3 % at a = 6) and the
+    // plateau's drift (0.1 %). Measured: 0.7 % (radius/README.md).
+    ShearResult r;
+    const double a = 6, expect = 1 + kDeltaSettleA6 / a;
+    const double q = ratio(a, 3, r);
+    rep.cases.push_back({"neo_hookean_ca0.003_D_over_theory_a6", std::fabs(q / expect - 1), 0.015,
+                         fmt("D/(25/4 Ca) against 1 + delta/a = %.4f, delta = %.3f dx from the settling capsule "
+                             "(a = 6, 3-point kernel); Ca = 0.003, box %ga, Re_p = 0.05, plateau gamma_dot t 0.5-1.3",
+                             expect, kDeltaSettleA6, box),
+                         detail(a, 3, r)});
+    return;
+  }
+  // Two resolutions with the same mesh edge (0.9 dx: 1280 faces at a = 6,
+  // 5120 at a = 12), since delta grows as the mesh gets denser against the
+  // lattice (radius/README.md): r = r_inf + r_inf delta / a through both points.
+  ShearResult r6, r12;
+  const double q6 = ratio(6, 3, r6), q12 = ratio(12, 4, r12);
+  const double r_inf = (12 * q12 - 6 * q6) / (12 - 6), delta = (q6 - r_inf) * 6 / r_inf;
+  // 2 %: the theory's O(Ca) error (<= 0.5 %) and the box's confinement
+  // (<= 0.5 %), as in the quick case, plus the bias of a two-point 1/a
+  // extrapolation when delta itself varies with a (settling: 0.449 dx at
+  // a = 6, 0.406 at a = 12, which puts the a -> infinity limit 0.7 % low) and
+  // the plateau drift (0.2 %).
+  rep.cases.push_back({"neo_hookean_ca0.003_D_extrapolated", std::fabs(r_inf - 1), 0.02,
+                       fmt("a -> infinity limit of D/(25/4 Ca) from a = 6 and 12 (D = 25/4 Ca (1 + delta/a)) against "
+                           "1 (Barthes-Biesel & Rallison 1981); Ca = 0.003, mesh edge 0.9 dx, box %ga, Re_p = 0.05",
+                           box),
+                       detail(6, 3, r6) + detail(12, 4, r12) + fmt("r_inf = %.4f, delta = %.3f dx", r_inf, delta)});
+  // The same fit applied to the settling capsule's radii a + delta(a) (the
+  // drag measurement, independent of the membrane mechanics): both fits see
+  // delta's 1/a variation alike, and a common factor (box, O(Ca)) cancels.
+  // 0.1 dx: the settling deltas' spread (+-0.02 dx each) enters as
+  // 2 delta_6 - delta_12 (+-0.045 dx), the shear ratios' plateau noise
+  // (+-0.1 %) as +-0.02 dx.
+  const double s6 = 1 + kDeltaSettleA6 / 6, s12 = 1 + kDeltaSettleA12 / 12;
+  const double s_inf = (12 * s12 - 6 * s6) / (12 - 6), delta_settle = (s6 - s_inf) * 6 / s_inf;
+  rep.cases.push_back({"neo_hookean_ca0.003_delta_dx", std::fabs(delta - delta_settle), 0.1,
+                       fmt("effective-radius excess delta from the a = 6, 12 fit against the same fit to the settling "
+                           "capsule's radii (delta = %.3f, %.3f dx at a = 6, 12: fit %.3f dx; 3-point kernel; "
+                           "absolute, in dx)",
+                           kDeltaSettleA6, kDeltaSettleA12, delta_settle),
+                       fmt("delta = %.3f dx", delta)});
+}
 
 }  // namespace
 
@@ -130,6 +222,7 @@ Report runCapsuleShearRung(bool quick) {
                              r.D_steady, r.D_drift, r.angle_deg, r.volume_drift) +
                              fmt("%g steps on %g nodes, %.0f s", double(r.steps), double(r.nodes), r.wall_s)});
   }
+  linearRegimeCases(rep, quick, box);
   return rep;
 }
 
