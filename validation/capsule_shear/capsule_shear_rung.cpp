@@ -130,63 +130,52 @@ constexpr double kDeltaSettleA6 = 0.449, kDeltaSettleA12 = 0.406;
 
 void linearRegimeCases(Report& rep, bool quick, double box) {
   const double theory = 25.0 / 4 * kLinearCa;
-  auto ratio = [&](double a, int mesh, ShearResult& r) {
-    r = runShear({membrane::LawKind::NeoHookean, kLinearCa, a, mesh, box, kPlateauHi, kPlateauLo, kPlateauHi});
-    return r.D_steady / theory;
+  auto run = [&](double a, int mesh) {
+    return runShear({membrane::LawKind::NeoHookean, kLinearCa, a, mesh, box, kPlateauHi, kPlateauLo, kPlateauHi});
   };
   auto detail = [&](double a, int mesh, const ShearResult& r) {
     return fmt("a = %g, %g faces: D = %.5f, D/(25/4 Ca) = %.4f (plateau drift %.1e), inclination %.1f deg, max "
-               "volume change %.1e, %g steps, %.0f s; ",
+               "volume change %.1e, %g steps, %.0f s",
                a, 20.0 * std::pow(4.0, mesh), r.D_steady, r.D_steady / theory, r.D_drift, r.angle_deg, r.volume_drift,
                double(r.steps), r.wall_s);
   };
-  if (quick) {
-    // One resolution: the ratio against 1 + delta/a with the settling delta.
-    // 1.5 %: the O(Ca) error of the theory at Ca = 0.003 (<= 0.5 %: R&P's
-    // D/(25/4 Ca) is 0.96 at Ca = 0.025), the 10a box's confinement (+0.4-0.5 %,
-    // box study at a = 6, README), delta's own spread of +-0.02 dx (box, Re and
-    // lattice-position checks of the settling study: 0.3 % at a = 6) and the
-    // plateau's drift (0.1 %). Measured: 0.7 % (radius/README.md).
-    ShearResult r;
-    const double a = 6, expect = 1 + kDeltaSettleA6 / a;
-    const double q = ratio(a, 3, r);
-    rep.cases.push_back({"neo_hookean_ca0.003_D_over_theory_a6", std::fabs(q / expect - 1), 0.015,
-                         fmt("D/(25/4 Ca) against 1 + delta/a = %.4f, delta = %.3f dx from the settling capsule "
-                             "(a = 6, 3-point kernel); Ca = 0.003, box %ga, Re_p = 0.05, plateau gamma_dot t 0.5-1.3",
-                             expect, kDeltaSettleA6, box),
-                         detail(a, 3, r)});
-    return;
-  }
-  // Two resolutions with the same mesh edge (0.9 dx: 1280 faces at a = 6,
-  // 5120 at a = 12), since delta grows as the mesh gets denser against the
-  // lattice (radius/README.md): r = r_inf + r_inf delta / a through both points.
-  ShearResult r6, r12;
-  const double q6 = ratio(6, 3, r6), q12 = ratio(12, 4, r12);
-  const double r_inf = (12 * q12 - 6 * q6) / (12 - 6), delta = (q6 - r_inf) * 6 / r_inf;
-  // 2 %: the theory's O(Ca) error (<= 0.5 %) and the box's confinement
-  // (<= 0.5 %), as in the quick case, plus the bias of a two-point 1/a
+  // Each resolution against 1 + delta(a)/a with the settling delta at the same
+  // a and mesh edge (0.9 dx). 1.5 %: the theory's O(Ca) error at Ca = 0.003
+  // (<= 0.5 %: R&P's D/(25/4 Ca) is 0.96 at Ca = 0.025), the 10a box's
+  // confinement (+0.4-0.5 %, box study at a = 6, README), delta's own spread of
+  // +-0.02 dx (box, Re and lattice-position checks of the settling study: 0.3 %
+  // at a = 6) and the plateau's drift (0.1 %). Measured: 0.7 % (a = 6), 0.1 % (a = 12).
+  auto againstDrag = [&](double a, int mesh, double delta, const ShearResult& r) {
+    const double expect = 1 + delta / a, q = r.D_steady / theory;
+    rep.cases.push_back({fmt("neo_hookean_ca0.003_D_over_theory_a%g", a), std::fabs(q / expect - 1), 0.015,
+                         fmt("D/(25/4 Ca) against 1 + delta/a = %.4f, delta = %.3f dx from the settling capsule (same "
+                             "a and mesh edge, 3-point kernel); Ca = 0.003, box %ga, Re_p = 0.05, plateau gamma_dot t "
+                             "0.5-1.3",
+                             expect, delta, box),
+                         detail(a, mesh, r)});
+  };
+  const ShearResult r6 = run(6, 3);
+  againstDrag(6, 3, kDeltaSettleA6, r6);
+  if (quick) return;
+  const ShearResult r12 = run(12, 4);
+  againstDrag(12, 4, kDeltaSettleA12, r12);
+  // The a -> infinity limit through both points, r = r_inf (1 + delta/a), with
+  // the same mesh edge at both (delta grows as the mesh gets denser against the
+  // lattice, radius/README.md). 2 %: the theory's O(Ca) error (<= 0.5 %) and
+  // the box's confinement (<= 0.5 %) as above, plus the bias of a two-point 1/a
   // extrapolation when delta itself varies with a (settling: 0.449 dx at
-  // a = 6, 0.406 at a = 12, which puts the a -> infinity limit 0.7 % low) and
-  // the plateau drift (0.2 %).
+  // a = 6, 0.406 at a = 12, which puts the limit 0.7 % low) and the plateau
+  // drift (0.2 %).
+  const double q6 = r6.D_steady / theory, q12 = r12.D_steady / theory;
+  const double r_inf = (12 * q12 - 6 * q6) / (12 - 6), delta = (q6 - r_inf) * 6 / r_inf;
   rep.cases.push_back({"neo_hookean_ca0.003_D_extrapolated", std::fabs(r_inf - 1), 0.02,
-                       fmt("a -> infinity limit of D/(25/4 Ca) from a = 6 and 12 (D = 25/4 Ca (1 + delta/a)) against "
-                           "1 (Barthes-Biesel & Rallison 1981); Ca = 0.003, mesh edge 0.9 dx, box %ga, Re_p = 0.05",
+                       fmt("a -> infinity limit of D/(25/4 Ca) from a = 6 and 12 (D = 25/4 Ca r_inf (1 + delta/a)) "
+                           "against 1 (Barthes-Biesel & Rallison 1981); Ca = 0.003, mesh edge 0.9 dx, box %ga, "
+                           "Re_p = 0.05",
                            box),
-                       detail(6, 3, r6) + detail(12, 4, r12) + fmt("r_inf = %.4f, delta = %.3f dx", r_inf, delta)});
-  // The same fit applied to the settling capsule's radii a + delta(a) (the
-  // drag measurement, independent of the membrane mechanics): both fits see
-  // delta's 1/a variation alike, and a common factor (box, O(Ca)) cancels.
-  // 0.1 dx: the settling deltas' spread (+-0.02 dx each) enters as
-  // 2 delta_6 - delta_12 (+-0.045 dx), the shear ratios' plateau noise
-  // (+-0.1 %) as +-0.02 dx.
-  const double s6 = 1 + kDeltaSettleA6 / 6, s12 = 1 + kDeltaSettleA12 / 12;
-  const double s_inf = (12 * s12 - 6 * s6) / (12 - 6), delta_settle = (s6 - s_inf) * 6 / s_inf;
-  rep.cases.push_back({"neo_hookean_ca0.003_delta_dx", std::fabs(delta - delta_settle), 0.1,
-                       fmt("effective-radius excess delta from the a = 6, 12 fit against the same fit to the settling "
-                           "capsule's radii (delta = %.3f, %.3f dx at a = 6, 12: fit %.3f dx; 3-point kernel; "
-                           "absolute, in dx)",
-                           kDeltaSettleA6, kDeltaSettleA12, delta_settle),
-                       fmt("delta = %.3f dx", delta)});
+                       fmt("r_inf = %.4f, delta = %.3f dx (the same fit to the settling radii: r_inf = 0.993, "
+                           "delta = 0.496 dx)",
+                           r_inf, delta)});
 }
 
 }  // namespace

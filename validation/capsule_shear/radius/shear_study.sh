@@ -46,6 +46,8 @@ import glob, json, os, sys
 import h5py
 out = sys.argv[1]
 rows = {}
+def text(v):  # HDF5 string attributes read back as bytes or str
+    return v.decode() if isinstance(v, bytes) else str(v)
 for d in sorted(glob.glob(os.path.join(out, "*/done"))):
     d = os.path.dirname(d)
     with h5py.File(os.path.join(d, "series.h5")) as f:
@@ -53,7 +55,7 @@ for d in sorted(glob.glob(os.path.join(out, "*/done"))):
         s = f["/series/capsule0"]
         t, D, inc = s["time"][:], s["D"][:], s["inclination_deg"][:]
         import tomllib
-        sc = tomllib.loads(a["scene"] if isinstance(a["scene"], str) else a["scene"].decode())
+        sc = tomllib.loads(text(a["scene"]))
         over = open(os.path.join(d, "overrides.txt")).read().split()
         val = {o.split("=", 1)[0]: o.split("=", 1)[1] for o in over if "=" in o}
         ca = float(val.get("capsule.0.Ca", sc["capsule"][0]["Ca"]))
@@ -67,7 +69,7 @@ for d in sorted(glob.glob(os.path.join(out, "*/done"))):
             "D_over_25_4_Ca": mean / (6.25 * ca), "window_drift": drift, "inclination_deg": float(inc[w].mean()),
             "min_volume_rel": float(s["volume_rel"][:].min()), "steps": int(a["steps_done"]),
             "nodes": [int(a["nodes_x"]), int(a["nodes_y"]), int(a["nodes_z"])],
-            "git_commit": str(a["git_commit"]), "threads": int(a["threads"]),
+            "git_commit": text(a["git_commit"]), "threads": int(a["threads"]),
             "wall_seconds": float(a["wall_seconds_total"]), "scene": "data/scenes/capsule_shear_reduced.toml"}
 json.dump({"what": "capsule in shear, steady D (validation/capsule_shear/radius/README.md)", "cases": rows},
           open(os.path.join(out, "summary.json"), "w"), indent=1)
