@@ -30,6 +30,8 @@ declare -A cases=(
   [k3_a12_box8]="--kernel 3pt --a 12 --box 8 --faces 5120"
   [k2_a12_box8]="--kernel 2pt --a 12 --box 8 --faces 5120"
   [k4_a12_box8]="--kernel 4pt --a 12 --box 8 --faces 5120"
+  # The best-resolution shear run's a and mesh (a = 16, 5120 faces, edge 1.2 dx).
+  [k3_a16_box8]="--kernel 3pt --a 16 --box 8 --faces 5120"
   # The mesh edge of the shear rung's a = 8 runs (5120 faces, 0.6 dx).
   [k3_a8_box8_5120]="--kernel 3pt --a 8 --box 8 --faces 5120"
   # The scene option numerics.hydrodynamic_radius_correction: the mesh at a - delta.
@@ -38,7 +40,7 @@ declare -A cases=(
 )
 order=(k3_a6_box8 k2_a6_box8 k4_a6_box8 k3_a8_box8 k2_a8_box8 k4_a8_box8 k3_a6_box12 k3_a6_box8_5120
        k3_a6_box8_re0.002 k3_a6_box8_corr0.45 k3_a8_box8_corr0.45 k3_a12_box8 k3_a8_box8_5120
-       k2_a12_box8 k4_a12_box8)
+       k2_a12_box8 k4_a12_box8 k3_a16_box8)
 [ $# -gt 0 ] && order=("$@")
 for c in "${order[@]}"; do
   [ -n "${cases[$c]+x}" ] || { echo "unknown case $c" >&2; exit 2; }
