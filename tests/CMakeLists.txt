@@ -10,6 +10,7 @@ softpair_test(analysis_curve_test analysis/curve_test.cpp)
 softpair_test(analysis_shear_pair_test analysis/shear_pair_test.cpp)
 softpair_test(analysis_migration_test analysis/migration_test.cpp)
 softpair_test(analysis_duct_migration_summary_test analysis/duct_migration_summary_test.cpp)
+softpair_test(analysis_stokes_drag_test analysis/stokes_drag_test.cpp)
 softpair_test(lattice_collision_test lattice/collision_test.cpp)
 softpair_test(lattice_fluid_test lattice/fluid_test.cpp)
 softpair_test(boundary_box_test boundary/box_test.cpp)
@@ -56,3 +57,5 @@ set_tests_properties(run_half_box PROPERTIES TIMEOUT 300)
 # Stop when decided: bit-identical to the unstopped run up to the stop (issue 13).
 add_test(NAME run_stop_when COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/stop_when.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_stop_when PROPERTIES TIMEOUT 300)
+# The hydrodynamic radius correction shrinks the mesh a run builds (issue 15).
+add_test(NAME run_radius_correction COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/radius_correction.sh $<TARGET_FILE:softpair>)
