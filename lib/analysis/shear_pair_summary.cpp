@@ -196,19 +196,25 @@ SpeedAccuracy summariseSpeedAccuracy(const std::vector<run::RunRecord>& runs, co
     const double updates = r.derived.latticeNodes() * double(r.steps);
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", " << provenance(r)
       << ", \"node_updates\": " << jsonNumber(updates) << ", \"mlups\": " << jsonNumber(updates / r.wall_seconds / 1e6)
+      << ", \"radius_correction\": " << jsonNumber(r.scene.radius_correction)
       << ", \"error_vs_reference_run\": " << jsonNumber(err)
       << ", \"outcome\": " << jsonString(name(analysePair(t).outcome));
     const double err_dig = dig.x.empty() ? NAN : compareWithDigitised(t, dig, digitised.strain_max).rms;
     if (!dig.x.empty()) o << ", \"rms_vs_doddi_bagchi_y_over_2a\": " << jsonNumber(err_dig);
     o << "}";
-    rows[lattice::name(r.scene.fluid.precision)][r.scene.a] = jsonNumber(r.scene.a) + " " + jsonNumber(r.wall_seconds) +
+    // Runs whose meshes are built at a - delta (hydrodynamic_radius_correction)
+    // form blocks of their own after the plain ones.
+    const std::string block =
+        std::string(lattice::name(r.scene.fluid.precision)) + (r.scene.radius_correction > 0 ? " corrected" : "");
+    rows[block][r.scene.a] = jsonNumber(r.scene.a) + " " + jsonNumber(r.wall_seconds) +
                                                              " " + jsonNumber(err) + " " + jsonNumber(err_dig) + "\n";
   }
   o << "]}\n";
   SpeedAccuracy out;
   out.json = o.str();
-  for (const char* p : {"fp64", "fp32"}) {
-    out.table += std::string("# ") + p + ": a, wall seconds, RMS error vs the reference run (z/a), RMS vs digitised (y/(2a))\n";
+  for (const char* p : {"fp64", "fp32", "fp64 corrected", "fp32 corrected"}) {
+    out.table += std::string("# ") + p + ": a, wall seconds, RMS error vs the reference run (z/a), RMS vs digitised (y/(2a))" +
+                 (std::string(p).find("corrected") != std::string::npos ? "; meshes at a - delta (hydrodynamic_radius_correction)" : "") + "\n";
     for (const auto& [a, row] : rows[p]) out.table += row;
     out.table += "\n\n";
   }

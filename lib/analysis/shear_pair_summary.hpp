@@ -39,7 +39,7 @@ ShearPairSummary summariseShearPairs(const std::vector<run::RunRecord>& runs, co
 // digitised curve when given.
 struct SpeedAccuracy {
   std::string json;
-  std::string table;  // gnuplot: one block per precision (fp64 first): a, wall s, error, error vs digitised
+  std::string table;  // gnuplot: blocks fp64, fp32, fp64 corrected, fp32 corrected (meshes at a - delta): a, wall s, error, error vs digitised
 };
 SpeedAccuracy summariseSpeedAccuracy(const std::vector<run::RunRecord>& runs, const std::string& reference_run,
                                      const ShearPairReference& digitised);

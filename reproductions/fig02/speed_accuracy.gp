@@ -14,10 +14,14 @@ do for [term in "pngcairo svg"] {
   set ylabel "RMS of z_c/a - finest FP64 run"
   plot "speed_accuracy.dat" index 0 using 2:($3 > 0 ? $3 : 1/0) with linespoints pt 7 lw 2 title "FP64", \
        "" index 0 using 2:($3 > 0 ? $3 : 1/0):(sprintf("a = %g", $1)) with labels offset 0,1 notitle, \
-       "" index 1 using 2:3 with linespoints pt 5 lw 2 dt 2 title "FP32"
+       "" index 1 using 2:3 with linespoints pt 5 lw 2 dt 2 title "FP32", \
+       "" index 3 using 2:($3 > 0 ? $3 : 1/0) with linespoints pt 9 lw 2 dt 3 title "FP32, mesh at a - 0.45", \
+       "" index 2 using 2:($3 > 0 ? $3 : 1/0) with points pt 11 ps 1.5 title "FP64, mesh at a - 0.45"
   set ylabel "RMS of y_c/(2a) - Doddi and Bagchi (2008)"
   plot "speed_accuracy.dat" index 0 using 2:4 with linespoints pt 7 lw 2 title "FP64", \
        "" index 0 using 2:4:(sprintf("a = %g", $1)) with labels offset 0,1 notitle, \
-       "" index 1 using 2:4 with linespoints pt 5 lw 2 dt 2 title "FP32"
+       "" index 1 using 2:4 with linespoints pt 5 lw 2 dt 2 title "FP32", \
+       "" index 3 using 2:4 with linespoints pt 9 lw 2 dt 3 title "FP32, mesh at a - 0.45", \
+       "" index 2 using 2:4 with points pt 11 ps 1.5 title "FP64, mesh at a - 0.45"
   unset multiplot
 }

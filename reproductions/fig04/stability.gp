@@ -21,7 +21,8 @@ set grid
 set label 1 "Table 2, tau = 1:\na = 9: Ma 0.64\na = 6: Ma 0.96\nrefused (Ma > 0.3)" at 0.215,8.6 font ",9"
 set arrow 1 from 0.27,9 to 0.3,9 lw 2 lc rgb "grey40"
 set arrow 2 from 0.27,6 to 0.3,6 lw 2 lc rgb "grey40"
-y(a, trt) = a + (trt - 0.5) * 0.6
+# Radius-corrected rows (names ending _r<delta>) are not map cells.
+y(a, trt) = (strstrt(strcol(10), "_r") > 0) ? 1/0 : a + (trt - 0.5) * 0.6
 plot "errors.dat" using 5:($8 > 0 ? y($1, $7) : 1/0):3 with points pt 7 ps 2.5 lc palette title "stable", \
      "errors.dat" using 5:($8 > 0 ? 1/0 : y($1, $7)) with points pt 2 ps 2.5 lw 2 lc rgb "black" title "stopped by a guard", \
      "errors.dat" using 5:(y($1, $7) + 0.35):(sprintf("%s %.3f", $7 > 0 ? "TRT" : "BGK", $6)) with labels font ",8" notitle
