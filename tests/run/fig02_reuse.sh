@@ -24,5 +24,6 @@ out=$("$sp" sweep "$root/reproductions/fig02/sweep.toml" --tier fine --list 2>&1
 check "fine tier: the two committed runs finished, the other 11 missing" \
   '[ "$(grep -c " finished " <<<"$out")" = 2 ] && [ "$(grep -c " missing " <<<"$out")" = 11 ]'
 out=$("$sp" sweep "$root/reproductions/fig02/speed.toml" --list 2>&1)
-check "speed-accuracy: the eight committed runs finished" '[ "$(grep -c " finished " <<<"$out")" = 8 ]'
+check "speed-accuracy: every committed run (eight plain, four radius-corrected) finished, none stale or missing" \
+  '[ "$(grep -c " finished " <<<"$out")" = 12 ] && [ "$(wc -l <<<"$out")" = 12 ]'
 exit $fail
