@@ -96,14 +96,14 @@ Report runDuctMigrationRung(bool quick) {
       off_diag = std::max(off_diag, std::fabs(std::fabs(diag.t.y[i]) - std::fabs(diag.t.z[i])) / std::sqrt(2.0));
     rep.cases.push_back({"diagonal_stays_on_diagonal_w", diag.failure.empty() ? off_diag : NAN, 5e-4,
                          "symmetry of duct and flow about the diagonal y = z; tolerance 5e-4 w: the icosphere is not "
-                         "symmetric about that plane, which moved it 6.4e-5 w in 150 t_ad (a = 5, " + setup + ")",
+                         "symmetric about that plane, which moved it 6.2e-5 w in 150 t_ad (a = 5, " + setup + ")",
                          fmt("largest distance from the diagonal over %.0f t_ad: %.2e w; ", T, off_diag) + where(diag)});
     const Migration face = migrate(tmp / "face", a, 10, 0.4, 0.0, false, T);
     double off_face = 0;
     for (double z : face.t.z) off_face = std::max(off_face, std::fabs(z));
     rep.cases.push_back({"face_axis_stays_on_axis_w", face.failure.empty() ? off_face : NAN, 1e-6,
                          "mirror symmetry about z = 0, which the lattice (the plane half-way between nodes) and the "
-                         "icosphere share: what is left is round-off (FP32 populations; measured 8.6e-9 w in 150 t_ad; "
+                         "icosphere share: what is left is round-off (FP32 populations; measured 1.4e-8 w in 150 t_ad; "
                          "a = 5, " + setup + ")",
                          fmt("largest |z| over %.0f t_ad: %.2e w; ", T, off_face) + where(face)});
     // The La trend (paper §3.2, Schaaf & Stark 2017): softer capsules settle
