@@ -44,16 +44,10 @@ double finalSpeed(const CrossSectionTrajectory& t, double window) {
   return std::hypot(t.y.back() - t.y[i], t.z.back() - t.z[i]) / (t.t.back() - t.t[i]);
 }
 
+// The shared provenance plus how the run ended.
 std::string provenance(const run::RunRecord& r) {
-  const auto& s = r.scene;
   std::ostringstream o;
-  o << "\"a\": " << jsonNumber(s.a) << ", \"faces\": " << s.capsules.at(0).faces << ", \"nodes\": ["
-    << r.derived.nodes[0] << ", " << r.derived.nodes[1] << ", " << r.derived.nodes[2] << "]"
-    << ", \"tau\": " << jsonNumber(s.fluid.tau) << ", \"collision\": " << jsonString(lattice::name(s.fluid.collision))
-    << ", \"precision\": " << jsonString(lattice::name(s.fluid.precision)) << ", \"mach\": " << jsonNumber(r.derived.mach)
-    << ", \"steps\": " << r.steps << ", \"threads\": " << jsonNumber(r.threads)
-    << ", \"wall_seconds\": " << jsonNumber(r.wall_seconds) << ", \"git_commit\": " << jsonString(r.git_commit)
-    << ", \"build\": " << jsonString(r.build) << ", \"status\": " << jsonString(r.status)
+  o << run::provenanceJson(r) << ", \"status\": " << jsonString(r.status)
     << ", \"failure\": " << jsonString(r.failure) << ", \"stop_reason\": " << jsonString(r.stop_reason)
     << ", \"stopped_at_time\": " << (r.stopped_at_time >= 0 ? jsonNumber(r.stopped_at_time) : "null");
   return o.str();

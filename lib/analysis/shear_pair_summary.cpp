@@ -69,19 +69,6 @@ Comparison compareWithDigitised(const PairTrajectory& t, const Curve& ref, doubl
   return c;
 }
 
-std::string provenance(const run::RunRecord& r) {
-  const auto& s = r.scene;
-  std::ostringstream o;
-  o << "\"a\": " << jsonNumber(s.a) << ", \"faces\": " << s.capsules.at(0).faces << ", \"nodes\": ["
-    << r.derived.nodes[0] << ", " << r.derived.nodes[1] << ", " << r.derived.nodes[2] << "]"
-    << ", \"tau\": " << jsonNumber(s.fluid.tau) << ", \"collision\": " << jsonString(lattice::name(s.fluid.collision))
-    << ", \"precision\": " << jsonString(lattice::name(s.fluid.precision)) << ", \"mach\": " << jsonNumber(r.derived.mach)
-    << ", \"steps\": " << r.steps << ", \"threads\": " << jsonNumber(r.threads)
-    << ", \"wall_seconds\": " << jsonNumber(r.wall_seconds) << ", \"git_commit\": " << jsonString(r.git_commit)
-    << ", \"build\": " << jsonString(r.build);
-  return o.str();
-}
-
 }  // namespace
 
 PairTrajectory pairTrajectory(const run::RunRecord& r) {
@@ -129,7 +116,7 @@ ShearPairSummary summariseShearPairs(const std::vector<run::RunRecord>& runs, co
       << ", \"law\": " << jsonString(lawName(c)) << ", \"Ca\": " << jsonNumber(c.softness)
       << ", \"kappa_b\": " << jsonNumber(c.kappa_b) << ", \"kappa_alpha\": " << (c.law == membrane::LawKind::Skalak ? jsonNumber(c.kappa_alpha) : "null")
       << ", \"start\": [[" << jsonNumber(t.x[0].front()) << ", " << jsonNumber(t.z[0].front()) << "], ["
-      << jsonNumber(t.x[1].front()) << ", " << jsonNumber(t.z[1].front()) << "]], " << provenance(r)
+      << jsonNumber(t.x[1].front()) << ", " << jsonNumber(t.z[1].front()) << "]], " << run::provenanceJson(r)
       << ",\n   \"outcome\": " << jsonString(name(p.outcome)) << ", \"expected\": " << jsonString(name(expected))
       << ", \"as_expected\": " << jsonBool(ok) << ", \"min_abs_dx\": " << jsonNumber(p.min_abs_dx)
       << ", \"strain_at_min\": " << jsonNumber(p.strain_at_min) << ", \"window_end\": " << jsonNumber(p.window_end)
@@ -194,7 +181,7 @@ SpeedAccuracy summariseSpeedAccuracy(const std::vector<run::RunRecord>& runs, co
     // rmsDifference skips the reference samples outside this run's strain range.
     const double err = rmsDifference(c, reference, c.x.back());
     const double updates = r.derived.latticeNodes() * double(r.steps);
-    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", " << provenance(r)
+    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", " << run::provenanceJson(r)
       << ", \"node_updates\": " << jsonNumber(updates) << ", \"mlups\": " << jsonNumber(updates / r.wall_seconds / 1e6)
       << ", \"radius_correction\": " << jsonNumber(r.scene.radius_correction)
       << ", \"error_vs_reference_run\": " << jsonNumber(err)

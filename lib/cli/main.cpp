@@ -249,7 +249,6 @@ int sweepCommand(cli::Args& a) {
       if (p.empty()) throw std::invalid_argument("--only: an empty pattern (give NAME[,NAME...], shell patterns allowed)");
       opt.only.push_back(p);
     }
-    if (only.empty() || only.back() == ',') throw std::invalid_argument("--only: an empty pattern (give NAME[,NAME...], shell patterns allowed)");
   }
   const auto files = a.positionals();
   a.finish();

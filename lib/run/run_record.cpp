@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "io/hdf5_series.hpp"
+#include "io/json.hpp"
+#include "lattice/fluid.hpp"
 #include "run/scene_run.hpp"
 
 namespace softpair::run {
@@ -60,6 +62,19 @@ std::string runStatus(const std::string& dir, std::string* failure) {
   if (file.hasAttribute("status")) return file.stringAttribute("status");
   if (fs::exists(dir + "/done")) return "finished";  // runs made by the Makefiles before the sweep
   return failed ? "failed" : "interrupted";
+}
+
+std::string provenanceJson(const RunRecord& r) {
+  const auto& s = r.scene;
+  std::ostringstream o;
+  o << "\"a\": " << io::jsonNumber(s.a) << ", \"faces\": " << s.capsules.at(0).faces << ", \"nodes\": ["
+    << r.derived.nodes[0] << ", " << r.derived.nodes[1] << ", " << r.derived.nodes[2] << "]"
+    << ", \"tau\": " << io::jsonNumber(s.fluid.tau) << ", \"collision\": " << io::jsonString(lattice::name(s.fluid.collision))
+    << ", \"precision\": " << io::jsonString(lattice::name(s.fluid.precision))
+    << ", \"mach\": " << io::jsonNumber(r.derived.mach) << ", \"steps\": " << r.steps
+    << ", \"threads\": " << io::jsonNumber(r.threads) << ", \"wall_seconds\": " << io::jsonNumber(r.wall_seconds)
+    << ", \"git_commit\": " << io::jsonString(r.git_commit) << ", \"build\": " << io::jsonString(r.build);
+  return o.str();
 }
 
 }  // namespace softpair::run

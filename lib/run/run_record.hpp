@@ -33,6 +33,11 @@ struct RunRecord {
 // Throws naming the directory and what is missing or unreadable.
 RunRecord loadRunRecord(const std::string& dir);
 
+// The run's provenance as JSON members (no braces), for the figures'
+// summaries: a, faces, nodes, tau, collision, precision, mach, steps,
+// threads, wall_seconds, git_commit, build.
+std::string provenanceJson(const RunRecord& r);
+
 // A run directory's state from its own files: "missing" (no series.h5), or the
 // series.h5 attribute `status`; for runs that predate it: "finished" when the
 // legacy `done` marker exists, "failed" with a `failure` attribute, else
