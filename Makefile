@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py
 
-.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability
+.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability fig6 fig8 fig7-convergence
 
 all: build
 
@@ -50,6 +50,13 @@ demo: build
 RES ?= default
 fig%: build
 	$(BUILD)/softpair sweep reproductions/fig$(shell printf %02d '$*')/sweep.toml --tier $(RES) -j $(JOBS)
+
+# Figs. 6 and 8 are drawn from Fig. 7's runs by its sweep's post-processing.
+fig6 fig8: fig7 ; @:
+
+# The convergence check that chooses Fig. 7's tier (reproductions/fig07/README.md).
+fig7-convergence: build
+	$(BUILD)/softpair sweep reproductions/fig07/convergence.toml -j $(JOBS)
 
 # The Re_c = 100 stability map of the Fig. 4 scene (reproductions/fig04/README.md).
 fig4-stability: build

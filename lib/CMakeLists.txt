@@ -8,8 +8,11 @@ add_library(softpair_lib STATIC
   analysis/curve.cpp
   analysis/duct_flow.cpp
   analysis/duct_migration_summary.cpp
+  analysis/duct_pair_summary.cpp
   analysis/fit.cpp
   analysis/migration.cpp
+  analysis/pair_map.cpp
+  analysis/pair_trajectory.cpp
   analysis/shear_pair.cpp
   analysis/shear_pair_summary.cpp
   analysis/stokes_drag.cpp

@@ -9,6 +9,8 @@ endfunction()
 softpair_test(analysis_curve_test analysis/curve_test.cpp)
 softpair_test(analysis_shear_pair_test analysis/shear_pair_test.cpp)
 softpair_test(analysis_migration_test analysis/migration_test.cpp)
+softpair_test(analysis_pair_trajectory_test analysis/pair_trajectory_test.cpp)
+softpair_test(analysis_pair_map_test analysis/pair_map_test.cpp)
 softpair_test(analysis_duct_migration_summary_test analysis/duct_migration_summary_test.cpp)
 softpair_test(analysis_stokes_drag_test analysis/stokes_drag_test.cpp)
 softpair_test(lattice_collision_test lattice/collision_test.cpp)
@@ -41,12 +43,14 @@ set_tests_properties(validate_shear_pair_quick PROPERTIES TIMEOUT 1800)
 add_test(NAME run_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_resume PROPERTIES TIMEOUT 600)
 add_test(NAME scene_shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/shipped_scenes.sh $<TARGET_FILE:softpair>
-         ${CMAKE_SOURCE_DIR}/data/scenes ${CMAKE_SOURCE_DIR}/reproductions/fig02/scenes)
+         ${CMAKE_SOURCE_DIR}/data/scenes ${CMAKE_SOURCE_DIR}/reproductions/fig02/scenes
+         ${CMAKE_SOURCE_DIR}/reproductions/fig04/scenes ${CMAKE_SOURCE_DIR}/reproductions/fig07/scenes)
 # Sweeps (issue 14): reuse, re-run on changed overrides, resume after SIGTERM
 # and SIGKILL (bit-identical), failures kept, status file, bad sweep files.
 add_test(NAME run_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/sweep.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_sweep PROPERTIES TIMEOUT 300)
 # The committed Fig. 2 results re-plot through the sweep without running anything.
+add_test(NAME run_fig07_tables COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/fig07_tables.sh $<TARGET_FILE:softpair> ${CMAKE_SOURCE_DIR})
 add_test(NAME run_fig02_reuse COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/fig02_reuse.sh $<TARGET_FILE:softpair> ${CMAKE_SOURCE_DIR})
 add_test(NAME run_failure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/failure.sh $<TARGET_FILE:softpair>)
 add_test(NAME io_xdmf_demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io/xdmf_demo.sh $<TARGET_FILE:softpair>

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "analysis/duct_migration_summary.hpp"
+#include "analysis/duct_pair_summary.hpp"
 #include "analysis/shear_pair_summary.hpp"
 #include "cli/args.hpp"
 #include "io/json.hpp"
@@ -56,7 +57,7 @@ commands:
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
-  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration --out DIR RUN_DIR...
+  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair --out DIR RUN_DIR...
              [--reference CSV --reference-run NAME --reference-strain-max S]
              (duct-migration: --reference-run NAME adds errors against that run)
   version    print the git commit and build
@@ -300,7 +301,7 @@ int analyse(cli::Args& a) {
   const std::string out = a.text("out", "");
   auto args = a.positionals();
   a.finish();
-  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy or duct-migration");
+  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration or duct-pair");
   const std::string kind = args.front();
   args.erase(args.begin());
   if (out.empty()) throw std::invalid_argument("analyse " + kind + " needs --out DIR");
@@ -325,6 +326,16 @@ int analyse(cli::Args& a) {
                 runs.size(), s.reached, s.on_line, s.failed, out.c_str());
     return 0;
   }
+  if (kind == "duct-pair") {
+    const auto s = analysis::summariseDuctPairs(runs);
+    io::writeTextAtomically(out + "/summary.json", s.json);
+    io::writeTextAtomically(out + "/map.dat", s.map_table);
+    int captures = 0;
+    for (const auto& c : s.statements.cells) captures += c.captures;
+    std::printf("duct-pair: %zu runs, %d captured, %d undecided (map at a = %g) -> %s/summary.json, map.dat\n", runs.size(),
+                captures, s.statements.undecided, s.statements.map_a, out.c_str());
+    return 0;
+  }
   if (kind == "speed-accuracy") {
     if (ref.run.empty()) throw std::invalid_argument("analyse speed-accuracy needs --reference-run NAME");
     const auto s = analysis::summariseSpeedAccuracy(runs, ref.run, ref);
@@ -333,7 +344,7 @@ int analyse(cli::Args& a) {
     std::printf("speed-accuracy: %zu runs -> %s/speed_accuracy.json, speed_accuracy.dat\n", runs.size(), out.c_str());
     return 0;
   }
-  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy or duct-migration)");
+  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy, duct-migration or duct-pair)");
 }
 
 }  // namespace

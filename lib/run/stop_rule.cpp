@@ -32,8 +32,42 @@ std::string LateralEquilibriumRule::afterOutput(double time, const std::vector<s
   return reason;
 }
 
+PairDecidedRule::PairDecidedRule(const analysis::PairCriteria& criteria) : criteria_(criteria) { criteria_.validate(); }
+
+std::string PairDecidedRule::afterOutput(double time, const std::vector<std::array<double, 3>>& centroids) {
+  if (centroids.size() != 2) throw std::invalid_argument("PairDecidedRule: needs two capsules");
+  if (lead_ < 0) {
+    if (centroids[0][0] == centroids[1][0]) throw std::invalid_argument("PairDecidedRule: the capsules start at the same x");
+    lead_ = centroids[0][0] > centroids[1][0] ? 0 : 1;
+  }
+  const auto& lead = centroids[std::size_t(lead_)];
+  const auto& lag = centroids[std::size_t(1 - lead_)];
+  series_.t.push_back(time);
+  series_.x_lead_a.push_back(lead[0]);
+  series_.x_lag_a.push_back(lag[0]);
+  series_.z_lead_h.push_back(lead[2] / criteria_.h_over_a);
+  series_.z_lag_h.push_back(lag[2] / criteria_.h_over_a);
+  if (series_.t.size() < 2) return "";
+  const auto c = analysis::classifyPair(series_, criteria_, false);
+  if (!c.decided) return "";
+  std::string reason = std::string("pair decided: ") + analysis::name(c.type);
+  if (c.stability != analysis::PairStability::None) reason += std::string(", ") + analysis::name(c.stability);
+  return reason + " (" + c.reason + ")";
+}
+
+analysis::PairCriteria pairCriteria(const scene::Scene& s) {
+  analysis::PairCriteria c;
+  c.box_length_a = s.box[0];
+  c.h_over_a = 0.5 * s.box[2];
+  c.scatter_distance_a = s.stop_scatter_distance;
+  c.settle_window = s.stop_window;
+  c.settle_speed_a = s.stop_speed;
+  return c;
+}
+
 std::unique_ptr<StopRule> makeStopRule(const scene::Scene& s, const scene::Derived& d) {
   if (s.stop_when == scene::StopWhen::Never) return nullptr;
+  if (s.stop_when == scene::StopWhen::PairDecided) return std::make_unique<PairDecidedRule>(pairCriteria(s));
   analysis::EquilibriumCriterion c;
   c.window = s.stop_window;
   // the scene gives the speed in a per advection time; the analysis works in w

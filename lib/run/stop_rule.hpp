@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/migration.hpp"
+#include "analysis/pair_trajectory.hpp"
 #include "scene/scene.hpp"
 
 namespace softpair::run {
@@ -37,6 +38,25 @@ class LateralEquilibriumRule final : public StopRule {
   analysis::EquilibriumCriterion criterion_;
   double w_over_a_;
 };
+
+// A capsule pair's trajectory type decided (analysis::classifyPair while
+// running): scattered, or a capture that has settled. Partially stable
+// pairs run to the scene's length. The leading capsule is the one farther
+// downstream (larger x) at the first output.
+class PairDecidedRule final : public StopRule {
+ public:
+  explicit PairDecidedRule(const analysis::PairCriteria& criteria);
+  std::string afterOutput(double time, const std::vector<std::array<double, 3>>& centroids) override;
+
+ private:
+  analysis::PairSeries series_;
+  analysis::PairCriteria criteria_;
+  int lead_ = -1;
+};
+
+// The classifier's criteria of a pair_decided scene (the analysis uses the
+// same, from the run's recorded scene).
+analysis::PairCriteria pairCriteria(const scene::Scene& s);
 
 // The scene's rule, or null for stop_when = "never".
 std::unique_ptr<StopRule> makeStopRule(const scene::Scene& s, const scene::Derived& d);

@@ -241,7 +241,8 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
 
   const Table& rn = section(t, "run", true);
   const std::string unit = s.kind == Kind::Shear ? "strain" : "advection_times";
-  onlyKeys(rn, "run", {unit, "steps", "output_every", "snapshot_every", "stop_when", "stop_window", "stop_speed"});
+  onlyKeys(rn, "run", {unit, "steps", "output_every", "snapshot_every", "stop_when", "stop_window", "stop_speed",
+                       "stop_scatter_distance"});
   const bool by_steps = rn.find("steps") != rn.end();
   if (by_steps && rn.find(unit) != rn.end()) bad("run.steps", "give either run." + unit + " or run.steps, not both");
   if (by_steps) {
@@ -252,15 +253,23 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   s.run_length = number(rn, "run", unit, 1, !by_steps, 0, 1e7, true);
   s.output_every = number(rn, "run", "output_every", s.run_length / 100, false, 0, 1e7, true);
   s.snapshot_every = number(rn, "run", "snapshot_every", 0, false, 0, 1e7);
-  s.stop_when = text(rn, "run", "stop_when", "never", {"never", "lateral_equilibrium"}) == "lateral_equilibrium"
-                    ? StopWhen::LateralEquilibrium
-                    : StopWhen::Never;
-  if (s.stop_when == StopWhen::LateralEquilibrium && s.kind != Kind::Duct)
-    bad("run.stop_when", "lateral_equilibrium needs a duct scene");
+  const std::string stop = text(rn, "run", "stop_when", "never", {"never", "lateral_equilibrium", "pair_decided"});
+  s.stop_when = stop == "lateral_equilibrium" ? StopWhen::LateralEquilibrium
+                : stop == "pair_decided"      ? StopWhen::PairDecided
+                                              : StopWhen::Never;
+  if (s.stop_when != StopWhen::Never && s.kind != Kind::Duct) bad("run.stop_when", stop + " needs a duct scene");
+  if (s.stop_when == StopWhen::PairDecided && s.capsules.size() != 2)
+    bad("run.stop_when", "pair_decided needs exactly two capsules, the scene has " + std::to_string(s.capsules.size()));
   s.stop_window = number(rn, "run", "stop_window", 50, false, 0, 1e7, true);
   s.stop_speed = number(rn, "run", "stop_speed", 1e-4, false, 0, 1, true);
-  if (s.stop_when == StopWhen::LateralEquilibrium && s.stop_window < 2 * s.output_every)
+  if (s.stop_when != StopWhen::Never && s.stop_window < 2 * s.output_every)
     bad("run.stop_window", "must span at least two outputs (run.output_every)");
+  s.stop_scatter_distance = number(rn, "run", "stop_scatter_distance", 10, false, 0, 1e4, true);
+  if (rn.find("stop_scatter_distance") != rn.end() && s.stop_when != StopWhen::PairDecided)
+    bad("run.stop_scatter_distance", "only means something with stop_when = \"pair_decided\"");
+  if (s.stop_when == StopWhen::PairDecided && !(s.stop_scatter_distance < 0.5 * s.box[0]))
+    bad("run.stop_scatter_distance", "must be below half the box length (" + std::to_string(0.5 * s.box[0]) +
+                                         " a): farther, the nearest image is the partner's other side");
   return s;
 }
 

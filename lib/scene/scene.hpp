@@ -16,7 +16,7 @@ namespace softpair::scene {
 
 enum class Kind { Shear, Duct };
 // [run] stop_when: end a run once its answer is decided (run/stop_rule.hpp).
-enum class StopWhen { Never, LateralEquilibrium };
+enum class StopWhen { Never, LateralEquilibrium, PairDecided };
 
 struct CapsuleSpec {
   membrane::LawKind law = membrane::LawKind::Skalak;
@@ -60,6 +60,11 @@ struct Scene {
   StopWhen stop_when = StopWhen::Never;
   double stop_window = 50;    // lateral_equilibrium: settled for this long (scene time unit)
   double stop_speed = 1e-4;   // ... with the lateral speed at most this (a per scene time unit)
+  // pair_decided (two capsules in a duct, analysis/pair_trajectory.hpp): a
+  // pair has scattered once its nearest-image axial distance reaches this (a);
+  // it is a stable capture once dx and both z have changed by at most
+  // stop_speed (a per t_ad) for stop_window.
+  double stop_scatter_distance = 10;
   std::string source;       // the scene text as read, for provenance
   // The radius the capsule meshes are built at: a - radius_correction.
   double meshRadius() const { return a - radius_correction; }

@@ -55,4 +55,42 @@ PY
 sum0=$(md5sum "$work/stop/series.h5")
 msg=$("$sp" run --resume "$work/stop" 2>&1); rc=$?
 check "resume of a stopped run does not carry on" '[ $rc -eq 0 ] && grep -q "has finished" <<<"$msg" && [ "$(md5sum "$work/stop/series.h5")" = "$sum0" ]'
+
+# A pair (issue 16): the leading capsule on the centreline, the lagging one
+# at 0.4h, dx0 = 3a at a = 4 in the rectangular duct: the leader runs away at
+# about 0.1 a/t_ad; with the scatter distance at 4a the run stops as a scatter
+# within 30 t_ad, and the analysis classifies its series the same way.
+cat > "$work/pair.toml" <<'TOML'
+[scene]
+kind = "duct"
+[flow]
+Re_c = 10
+reference_length = "h"
+[box]
+size = [35.0, 10.0, 5.0]
+[numerics]
+a = 4
+symmetry = "y"
+precision = "fp32"
+[[capsule]]
+La = 100
+faces = 320
+position = [1.5, 0.0, 0.0]
+[[capsule]]
+La = 100
+faces = 320
+position = [-1.5, 0.0, 1.0]
+[run]
+advection_times = 30
+output_every = 1.0
+stop_when = "pair_decided"
+stop_window = 10
+stop_scatter_distance = 4.0
+TOML
+msg=$("$sp" run "$work/pair.toml" --out "$work/pair" --no-csv 2>&1 >/dev/null); rc=$?
+check "pair run stops once scattered" '[ $rc -eq 0 ] && grep -q "stopped once decided: pair decided: scatter" <<<"$msg"'
+msg=$("$sp" analyse duct-pair --out "$work/pair_summary" "$work/pair" 2>&1); rc=$?
+check "duct-pair analysis agrees: scatter, decided before 30 t_ad" \
+  '[ $rc -eq 0 ] && /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))[\"runs\"][0]; sys.exit(not (r[\"type\"]==\"scatter\" and r[\"decided\"] and r[\"t_decided\"] < 29))" "$work/pair_summary/summary.json"'
+check "pair.dat written" '[ $(grep -vc "^#" "$work/pair/pair.dat") -ge 5 ]'
 exit $fail

@@ -281,4 +281,36 @@ TEST(Scene, StopWhenKeys) {
   expectRefusal(kDuct, {"run.stop_when=\"lateral_equilibrium\"", "run.stop_window=0.01"}, "run.stop_window");
   expectRefusal(kDuct, {"run.stop_speed=-1"}, "run.stop_speed");
 }
+
+// A pair's type decided (issue 16): two capsules in a duct, a scatter
+// distance below L/2, and the key only with that rule.
+TEST(Scene, PairDecidedKeys) {
+  const std::vector<std::string> pair = {"run.stop_when=\"pair_decided\""};
+  const std::string two = R"(
+[scene]
+kind = "duct"
+[flow]
+Re_c = 10
+[box]
+size = [35.0, 10.0, 5.0]
+[numerics]
+a = 4
+[[capsule]]
+La = 10
+position = [1.5, 0.0, 0.5]
+[[capsule]]
+La = 10
+position = [-1.5, 0.0, -0.5]
+[run]
+advection_times = 50
+)";
+  const Scene s = parseScene(two, "pair.toml", {"run.stop_when=\"pair_decided\"", "run.stop_scatter_distance=8.0"});
+  EXPECT_EQ(s.stop_when, StopWhen::PairDecided);
+  EXPECT_EQ(s.stop_scatter_distance, 8.0);
+  EXPECT_EQ(parseScene(two, "pair.toml", {"run.stop_when=\"pair_decided\""}).stop_scatter_distance, 10.0);
+  expectRefusal(kDuct, {pair[0]}, "run.stop_when");                                        // one capsule
+  expectRefusal(two, {pair[0], "run.stop_scatter_distance=18.0"}, "run.stop_scatter_distance");  // beyond L/2 = 17.5a
+  expectRefusal(two, {"run.stop_scatter_distance=8.0"}, "run.stop_scatter_distance");      // without the rule
+  expectRefusal(two, {pair[0], "run.stop_scatter_distance=0"}, "run.stop_scatter_distance");
+}
 }  // namespace

@@ -1,0 +1,261 @@
+#include "analysis/duct_pair_summary.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/json.hpp"
+#include "run/stop_rule.hpp"
+
+namespace softpair::analysis {
+
+using io::jsonBool;
+using io::jsonNumber;
+using io::jsonString;
+
+namespace {
+
+const std::vector<double>& column(const run::RunRecord& r, std::size_t k, const std::string& name) {
+  if (r.capsules.size() <= k) throw std::runtime_error(r.dir + ": no series for capsule " + std::to_string(k));
+  const auto it = r.capsules[k].find(name);
+  if (it == r.capsules[k].end()) throw std::runtime_error(r.dir + ": capsule series lacks column " + name);
+  return it->second;
+}
+
+void checkPairRun(const run::RunRecord& r) {
+  if (r.scene.kind != scene::Kind::Duct) throw std::runtime_error(r.dir + ": not a duct run");
+  if (r.scene.capsules.size() != 2 || r.capsules.size() != 2)
+    throw std::runtime_error(r.dir + ": a pair run has exactly two capsules");
+}
+
+double hOverA(const run::RunRecord& r) { return 0.5 * r.scene.box[2]; }
+
+// Which scene capsule leads: the one farther downstream at the start.
+std::size_t leader(const run::RunRecord& r) {
+  const auto& p0 = r.scene.capsules[0].position;
+  const auto& p1 = r.scene.capsules[1].position;
+  if (p0[0] == p1[0]) throw std::runtime_error(r.dir + ": the two capsules start at the same x");
+  return p0[0] > p1[0] ? 0 : 1;
+}
+
+double maxVolumeDrift(const run::RunRecord& r) {
+  double m = 0;
+  for (std::size_t k = 0; k < r.capsules.size(); ++k)
+    for (double v : column(r, k, "volume_rel")) m = std::max(m, std::fabs(v - 1));
+  return m;
+}
+
+std::string stabilityJson(PairStability s) { return s == PairStability::None ? "null" : jsonString(name(s)); }
+
+// The paper's statement, our number and whether they agree.
+std::string claim(const std::string& what, const std::string& paper, const std::string& ours, bool agrees,
+                  const std::string& rule) {
+  return "{\"claim\": " + jsonString(what) + ", \"paper\": " + jsonString(paper) + ", \"ours\": " + ours +
+         ", \"agrees\": " + jsonBool(agrees) + ", \"rule\": " + jsonString(rule) + "}";
+}
+
+}  // namespace
+
+PairCriteria runPairCriteria(const run::RunRecord& r) { return run::pairCriteria(r.scene); }
+
+PairSeries pairSeries(const run::RunRecord& r) {
+  checkPairRun(r);
+  const std::size_t lead = leader(r), lag = 1 - lead;
+  const double h = hOverA(r);
+  const auto& t0 = column(r, lead, "time");
+  const auto& t1 = column(r, lag, "time");
+  if (t0.size() != t1.size()) throw std::runtime_error(r.dir + ": the two capsule series differ in length");
+  const auto& xl = column(r, lead, "x");
+  const auto& zl = column(r, lead, "z");
+  const auto& xg = column(r, lag, "x");
+  const auto& zg = column(r, lag, "z");
+  PairSeries s;
+  for (std::size_t i = 0; i < t0.size(); ++i) {
+    if (!s.t.empty() && t0[i] <= s.t.back()) continue;  // a resumed run may repeat its last output
+    s.t.push_back(t0[i]);
+    s.x_lead_a.push_back(xl[i]);
+    s.x_lag_a.push_back(xg[i]);
+    s.z_lead_h.push_back(zl[i] / h);
+    s.z_lag_h.push_back(zg[i] / h);
+  }
+  return s;
+}
+
+DuctPairOutcome pairOutcome(const run::RunRecord& r) {
+  checkPairRun(r);
+  const std::size_t lead = leader(r), lag = 1 - lead;
+  const auto& cl = r.scene.capsules[lead];
+  const auto& cg = r.scene.capsules[lag];
+  DuctPairOutcome o;
+  o.name = r.name;
+  o.la = cl.softness;
+  if (cg.softness != cl.softness) throw std::runtime_error(r.dir + ": the pair is not homogeneous (La differs)");
+  o.dx0_a = cl.position[0] - cg.position[0];
+  o.z0_lead_h = cl.position[2] / hOverA(r);
+  o.z0_lag_h = cg.position[2] / hOverA(r);
+  o.a = r.scene.a;
+  const bool whole_length = r.status == "finished" && r.stop_reason.empty();
+  o.c = classifyPair(pairSeries(r), runPairCriteria(r), whole_length);
+  return o;
+}
+
+DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
+  DuctPairSummary out;
+  std::vector<DuctPairOutcome> outcomes;
+  std::ostringstream o;
+  o << "{\"figure\": \"fig07\", \"paper\": \"Owen & Krueger 2022, section 4.2, Table 3, Figs. 6-8\""
+    << ", \"positions\": \"x, dx in a (dx = x_lead - x_lag, nearest periodic image); z in h from the mid-plane; t in "
+       "t_ad = a / U_max\",\n \"runs\": [";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& r = runs[i];
+    outcomes.push_back(pairOutcome(r));
+    const auto& p = outcomes.back();
+    const auto& c = p.c;
+    const PairCriteria crit = runPairCriteria(r);
+    const PairSeries s = pairSeries(r);
+    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", \"La\": " << jsonNumber(p.la)
+      << ", \"dx0_a\": " << jsonNumber(p.dx0_a) << ", \"z0_lead_h\": " << jsonNumber(p.z0_lead_h)
+      << ", \"z0_lag_h\": " << jsonNumber(p.z0_lag_h) << ", " << run::provenanceJson(r)
+      << ", \"status\": " << jsonString(r.status) << ", \"failure\": " << jsonString(r.failure)
+      << ", \"stop_reason\": " << jsonString(r.stop_reason) << ", \"t_end\": " << jsonNumber(s.t.back())
+      << ",\n   \"type\": " << jsonString(name(c.type)) << ", \"stability\": " << stabilityJson(c.stability)
+      << ", \"decided\": " << jsonBool(c.decided) << ", \"t_decided\": " << (c.decided ? jsonNumber(c.t_decided) : "null")
+      << ", \"reason\": " << jsonString(c.reason) << ", \"t_pass\": " << (c.t_pass >= 0 ? jsonNumber(c.t_pass) : "null")
+      << ", \"t_swap\": " << (c.t_swap >= 0 ? jsonNumber(c.t_swap) : "null")
+      << ", \"t_scatter\": " << (c.t_scatter >= 0 ? jsonNumber(c.t_scatter) : "null")
+      << ", \"dx_end_a\": " << jsonNumber(c.dx_end_a);
+    if (c.stability == PairStability::Stable)
+      o << ", \"t_settled\": " << jsonNumber(c.t_settled) << ", \"dx_eq_a\": " << jsonNumber(c.dx_eq_a)
+        << ", \"z_lead_eq_h\": " << jsonNumber(c.z_lead_eq_h) << ", \"z_lag_eq_h\": " << jsonNumber(c.z_lag_eq_h);
+    o << ", \"tail_dx_a\": {\"mean\": " << jsonNumber(c.tail_dx_mean_a) << ", \"min\": " << jsonNumber(c.tail_dx_min_a)
+      << ", \"max\": " << jsonNumber(c.tail_dx_max_a) << ", \"slope_per_tad\": " << jsonNumber(c.tail_dx_slope) << "}"
+      << ", \"criteria\": {\"scatter_distance_a\": " << jsonNumber(crit.scatter_distance_a)
+      << ", \"swap_margin_h\": " << jsonNumber(crit.swap_margin_h) << ", \"pass_margin_a\": " << jsonNumber(crit.pass_margin_a)
+      << ", \"settle_window_tad\": " << jsonNumber(crit.settle_window)
+      << ", \"settle_speed_a_per_tad\": " << jsonNumber(crit.settle_speed_a) << "}"
+      << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << "}";
+    std::ofstream dat(r.dir + "/pair.dat");
+    dat << "# " << r.name << ": t/t_ad, dx/a (x_lead - x_lag, nearest image), z_lead/h, z_lag/h; type " << name(c.type)
+        << (c.stability != PairStability::None ? std::string(", ") + name(c.stability) : std::string()) << "\n";
+    for (std::size_t j = 0; j < s.t.size(); ++j)
+      dat << s.t[j] << " " << nearestImage(s.x_lead_a[j] - s.x_lag_a[j], crit.box_length_a) << " " << s.z_lead_h[j] << " "
+          << s.z_lag_h[j] << "\n";
+    if (!dat) throw std::runtime_error("cannot write " + r.dir + "/pair.dat");
+  }
+  o << "]";
+  const PairMapStatements st = summarisePairMap(outcomes);
+  out.statements = st;
+
+  o << ",\n \"map_a\": " << jsonNumber(st.map_a) << ", \"undecided\": " << st.undecided << ",\n \"panels\": [";
+  for (std::size_t i = 0; i < st.cells.size(); ++i) {
+    const auto& c = st.cells[i];
+    o << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonNumber(c.a) << ", \"La\": " << jsonNumber(c.la)
+      << ", \"dx0_a\": " << jsonNumber(c.dx0_a) << ", \"runs\": " << c.runs << ", \"decided\": " << c.decided
+      << ", \"captures\": " << c.captures << ", \"capture_fraction\": " << jsonNumber(c.capture_fraction)
+      << ", \"stable\": " << c.stable << ", \"partially_stable\": " << c.partially_stable << ", \"by_type\": {";
+    for (int t = 0; t < kPairTypes; ++t)
+      o << (t ? ", " : "") << jsonString(name(PairType(t))) << ": " << c.by_type[std::size_t(t)];
+    o << "}}";
+  }
+  o << "],\n \"per_La\": [";
+  for (std::size_t i = 0; i < st.la.size(); ++i) {
+    const auto& l = st.la[i];
+    o << (i ? ",\n  " : "\n  ") << "{\"La\": " << jsonNumber(l.la) << ", \"runs\": " << l.runs << ", \"captures\": "
+      << l.captures << ", \"swap_capture\": " << l.swap_capture << ", \"pass_capture\": " << l.pass_capture
+      << ", \"partially_stable\": " << l.partially_stable << ", \"captures_opposite_sides\": " << l.captures_opposite_sides
+      << ", \"opposite_side_fraction\": " << jsonNumber(l.opposite_side_fraction) << ", \"mirror_pairs\": " << l.mirror_pairs
+      << ", \"mirror_alike\": " << l.mirror_alike << ", \"mirror_symmetry\": " << jsonNumber(l.mirror_symmetry) << "}";
+  }
+  o << "],\n \"lines\": [";
+  for (std::size_t i = 0; i < st.lines.size(); ++i) {
+    const auto& l = st.lines[i];
+    o << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonNumber(l.a) << ", \"La\": " << jsonNumber(l.la)
+      << ", \"dx0_a\": " << jsonNumber(l.dx0_a) << ", \"z0_lead_h\": " << jsonNumber(l.z0_lead_h)
+      << ", \"stable\": " << l.stable << ", \"stable_dx_a\": [" << jsonNumber(l.stable_dx_min_a) << ", "
+      << jsonNumber(l.stable_dx_max_a) << "], \"partially_stable\": " << l.partially_stable << ", \"partial_dx_a\": ["
+      << jsonNumber(l.partial_dx_min_a) << ", " << jsonNumber(l.partial_dx_max_a) << "]}";
+  }
+  o << "],\n \"convergence\": [";
+  for (std::size_t i = 0; i < st.convergence.size(); ++i) {
+    const auto& c = st.convergence[i];
+    o << (i ? ",\n  " : "\n  ") << "{\"La\": " << jsonNumber(c.la) << ", \"dx0_a\": " << jsonNumber(c.dx0_a)
+      << ", \"z0_lead_h\": " << jsonNumber(c.z0_lead_h) << ", \"z0_lag_h\": " << jsonNumber(c.z0_lag_h) << ", \"runs\": [";
+    for (std::size_t j = 0; j < c.a.size(); ++j)
+      o << (j ? ", " : "") << "{\"a\": " << jsonNumber(c.a[j]) << ", \"name\": " << jsonString(c.names[j])
+        << ", \"type\": " << jsonString(name(c.type[j])) << ", \"stability\": " << stabilityJson(c.stability[j]) << "}";
+    o << "], \"type_kept\": " << jsonBool(c.type_kept) << ", \"stability_kept\": " << jsonBool(c.stability_kept) << "}";
+  }
+  o << "], \"convergence_kept_type\": " << st.kept_type << ", \"convergence_kept_stability\": " << st.kept_stability;
+
+  // The paper's statements (§4.2), each with our number at the map resolution.
+  auto cell = [&](double la, double dx0) -> const PairMapCell* {
+    for (const auto& c : st.cells)
+      if (c.a == st.map_a && c.la == la && c.dx0_a == dx0) return &c;
+    return nullptr;
+  };
+  auto line = [&](double la, double dx0, double zl) -> const PairMapLine* {
+    for (const auto& l : st.lines)
+      if (l.a == st.map_a && l.la == la && l.dx0_a == dx0 && std::fabs(l.z0_lead_h - zl) < 1e-6) return &l;
+    return nullptr;
+  };
+  auto per_la = [&](double la) -> const PairMapLa* {
+    for (const auto& l : st.la)
+      if (l.la == la) return &l;
+    return nullptr;
+  };
+  std::vector<std::string> claims;
+  if (const auto* c = cell(1, 3))
+    claims.push_back(claim("La = 1, dx0 = 3a: share of starts that capture", "about 0.9",
+                           jsonNumber(c->capture_fraction), std::fabs(c->capture_fraction - 0.9) <= 0.1,
+                           "within 0.1 of 0.9 (6 of the panel's 61 starts)"));
+  claims.push_back(claim("capture grows more likely as La falls (each dx0)", "yes", jsonBool(st.capture_falls_with_la),
+                         st.capture_falls_with_la, "capture fraction non-increasing in La in every dx0"));
+  claims.push_back(claim("capture grows more likely as dx0 falls (each La)", "yes", jsonBool(st.capture_falls_with_dx0),
+                         st.capture_falls_with_dx0, "capture fraction non-increasing in dx0 at every La"));
+  claims.push_back(claim("swap & capture and pass & capture become rarer as La grows", "yes",
+                         jsonBool(st.new_types_fall_with_la), st.new_types_fall_with_la,
+                         "their count non-increasing in La"));
+  claims.push_back(claim("partially stable pairs only for La < 100", "yes", jsonBool(st.partially_stable_only_below_100),
+                         st.partially_stable_only_below_100, "none at La >= 100 and some below"));
+  if (const auto* l = per_la(100))
+    claims.push_back(claim("La = 100: capture mostly with the capsules on different sides", "mostly",
+                           jsonNumber(l->opposite_side_fraction), l->opposite_side_fraction > 0.5,
+                           "share of captures started with z0_lead z0_lag < 0 above 0.5"));
+  claims.push_back(claim("the map is more symmetric in z0_lag for softer capsules", "yes",
+                         jsonBool(st.symmetry_grows_as_la_falls), st.symmetry_grows_as_la_falls,
+                         "share of mirror starts (z0_lag, -z0_lag) with the same capture/scatter outcome non-increasing in La"));
+  if (const auto* l = line(10, 3, 0.2); l && l->partially_stable)
+    claims.push_back(claim("La = 10, dx0 = 3a, z0_lead = 0.2h: partially stable axial distances", "about 2.5a to 3.5a",
+                           "[" + jsonNumber(l->partial_dx_min_a) + ", " + jsonNumber(l->partial_dx_max_a) + "]",
+                           std::fabs(l->partial_dx_min_a - 2.5) <= 0.3 && std::fabs(l->partial_dx_max_a - 3.5) <= 0.3,
+                           "each end within 0.3a"));
+  if (const auto* l = line(100, 3, 0.2); l && l->stable)
+    claims.push_back(claim("La = 100, dx0 = 3a, z0_lead = 0.2h: captures end at one axial distance", "one distance",
+                           "[" + jsonNumber(l->stable_dx_min_a) + ", " + jsonNumber(l->stable_dx_max_a) + "]",
+                           l->stable_dx_max_a - l->stable_dx_min_a <= 0.1, "stable dx_eq within 0.1a of each other"));
+  o << ",\n \"paper_statements\": [";
+  for (std::size_t i = 0; i < claims.size(); ++i) o << (i ? ",\n  " : "\n  ") << claims[i];
+  o << "],\n \"runs_total\": " << runs.size() << "}\n";
+  out.json = o.str();
+
+  // map.dat: one block per (La, dx0) at the map resolution, in ascending order.
+  std::ostringstream m;
+  int block = 0;
+  for (const auto& c : st.cells) {
+    if (c.a != st.map_a) continue;
+    m << "# block " << block++ << ": La = " << c.la << ", dx0 = " << c.dx0_a
+      << "a; columns z0_lag/h, z0_lead/h, type (0 undecided, 1 swap & scatter, 2 pass & scatter, 3 capture, 4 scatter, "
+         "5 swap & capture, 6 pass & capture), stability (0 scattered or undecided, 1 stable, 2 partially stable), name\n";
+    for (const auto& p : outcomes)
+      if (p.a == c.a && p.la == c.la && p.dx0_a == c.dx0_a)
+        m << p.z0_lag_h << " " << p.z0_lead_h << " " << index(p.c.type) << " " << int(p.c.stability) << " " << p.name
+          << "\n";
+    m << "\n\n";
+  }
+  out.map_table = m.str();
+  return out;
+}
+
+}  // namespace softpair::analysis

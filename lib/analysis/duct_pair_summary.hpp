@@ -1,0 +1,36 @@
+#pragma once
+// Post-processing of a set of capsule-pair runs in the rectangular duct
+// (paper §4.2, Figs. 6-8): each run's trajectory type by the run's own stop
+// criteria (analysis/pair_trajectory.hpp), the Fig. 7 map and the paper's
+// statements about it (analysis/pair_map.hpp), all in summary.json; per run
+// pair.dat (for Fig. 8) and one map.dat (for Fig. 7).
+#include <string>
+#include <vector>
+
+#include "analysis/pair_map.hpp"
+#include "run/run_record.hpp"
+
+namespace softpair::analysis {
+
+// The pair's series: the leading capsule is the one farther downstream at
+// the first output. Throws for a run that is not a duct with two capsules.
+PairSeries pairSeries(const run::RunRecord& r);
+
+// The classifier's criteria the run used (its [run] stop_* keys and box).
+PairCriteria runPairCriteria(const run::RunRecord& r);
+
+// The run classified: at its end when it ran its whole length, else as far
+// as it got (a run its stop rule ended is decided there). The start (La,
+// dx0, z0) comes from the run's scene.
+DuctPairOutcome pairOutcome(const run::RunRecord& r);
+
+struct DuctPairSummary {
+  std::string json;
+  std::string map_table;  // map.dat: a gnuplot block per (La, dx0) at the map resolution
+  PairMapStatements statements;
+};
+
+// Writes <run dir>/pair.dat for every run; returns the summary.
+DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs);
+
+}  // namespace softpair::analysis

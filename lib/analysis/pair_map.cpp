@@ -1,0 +1,147 @@
+#include "analysis/pair_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace softpair::analysis {
+
+namespace {
+// Starts are given to a few digits (0.1h steps, whole a): compare them on a
+// grid far finer than that, so that 0.30000000004 and 0.3 are one start.
+long long key(double v) { return std::llround(v * 1e6); }
+}  // namespace
+
+PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes) {
+  PairMapStatements s;
+  // The map resolution: the one with the most runs (ties: the finer).
+  std::map<long long, int> per_a;
+  for (const auto& o : outcomes) ++per_a[key(o.a)];
+  int most = 0;
+  for (const auto& [a, n] : per_a)
+    if (n >= most) most = n, s.map_a = double(a) * 1e-6;
+
+  std::map<std::tuple<long long, long long, long long>, PairMapCell> cells;
+  std::map<long long, PairMapLa> las;
+  std::map<std::tuple<long long, long long, long long, long long>, PairMapLine> lines;
+  using Start = std::tuple<long long, long long, long long, long long>;  // La, dx0, z0_lead, z0_lag
+  std::map<Start, std::vector<const DuctPairOutcome*>> by_start;
+  std::map<std::tuple<long long, long long, long long, long long>, const DuctPairOutcome*> at_map;  // start -> outcome at map_a
+  for (const auto& o : outcomes) {
+    const PairType t = o.c.type;
+    const bool cap = isCapture(t);
+    s.undecided += !o.c.decided;
+    auto& c = cells[{key(o.a), key(o.la), key(o.dx0_a)}];
+    c.la = o.la, c.dx0_a = o.dx0_a, c.a = o.a;
+    ++c.runs;
+    c.decided += o.c.decided;
+    c.captures += cap && o.c.decided;
+    c.stable += o.c.stability == PairStability::Stable;
+    c.partially_stable += o.c.stability == PairStability::PartiallyStable;
+    ++c.by_type[std::size_t(index(t))];
+    auto& ln = lines[{key(o.a), key(o.la), key(o.dx0_a), key(o.z0_lead_h)}];
+    if (ln.stable + ln.partially_stable == 0) {
+      ln.la = o.la, ln.dx0_a = o.dx0_a, ln.z0_lead_h = o.z0_lead_h, ln.a = o.a;
+      ln.stable_dx_min_a = ln.partial_dx_min_a = INFINITY;
+      ln.stable_dx_max_a = ln.partial_dx_max_a = -INFINITY;
+    }
+    if (o.c.stability == PairStability::Stable) {
+      ++ln.stable;
+      ln.stable_dx_min_a = std::min(ln.stable_dx_min_a, std::fabs(o.c.dx_eq_a));
+      ln.stable_dx_max_a = std::max(ln.stable_dx_max_a, std::fabs(o.c.dx_eq_a));
+    } else if (o.c.stability == PairStability::PartiallyStable) {
+      ++ln.partially_stable;
+      ln.partial_dx_min_a = std::min(ln.partial_dx_min_a, o.c.tail_dx_min_a);
+      ln.partial_dx_max_a = std::max(ln.partial_dx_max_a, o.c.tail_dx_max_a);
+    }
+    by_start[{key(o.la), key(o.dx0_a), key(o.z0_lead_h), key(o.z0_lag_h)}].push_back(&o);
+    if (key(o.a) != key(s.map_a)) continue;
+    at_map[{key(o.la), key(o.dx0_a), key(o.z0_lead_h), key(o.z0_lag_h)}] = &o;
+    auto& l = las[key(o.la)];
+    l.la = o.la;
+    ++l.runs;
+    l.decided += o.c.decided;
+    l.captures += cap && o.c.decided;
+    l.swap_capture += t == PairType::SwapCapture;
+    l.pass_capture += t == PairType::PassCapture;
+    l.partially_stable += o.c.stability == PairStability::PartiallyStable;
+    l.captures_opposite_sides += cap && o.c.decided && o.z0_lead_h * o.z0_lag_h < 0;
+  }
+  for (auto& [k, c] : cells) {
+    c.capture_fraction = c.decided ? double(c.captures) / c.decided : NAN;
+    s.cells.push_back(c);
+  }
+  // Mirror symmetry in z0_lag at the map resolution.
+  for (const auto& [k, o] : at_map) {
+    const auto& [la, dx0, zl, zg] = k;
+    if (zg <= 0) continue;
+    const auto m = at_map.find({la, dx0, zl, -zg});
+    if (m == at_map.end() || !o->c.decided || !m->second->c.decided) continue;
+    auto& l = las[la];
+    ++l.mirror_pairs;
+    l.mirror_alike += isCapture(o->c.type) == isCapture(m->second->c.type);
+  }
+  for (auto& [k, l] : las) {
+    l.opposite_side_fraction = l.captures ? double(l.captures_opposite_sides) / l.captures : NAN;
+    l.mirror_symmetry = l.mirror_pairs ? double(l.mirror_alike) / l.mirror_pairs : NAN;
+    s.la.push_back(l);
+  }
+  for (auto& [k, l] : lines) {
+    if (l.stable + l.partially_stable == 0) continue;
+    if (!l.stable) l.stable_dx_min_a = l.stable_dx_max_a = NAN;
+    if (!l.partially_stable) l.partial_dx_min_a = l.partial_dx_max_a = NAN;
+    s.lines.push_back(l);
+  }
+  for (auto& [k, v] : by_start) {
+    std::map<long long, const DuctPairOutcome*> by_a;
+    for (const auto* o : v) by_a[key(o->a)] = o;
+    if (by_a.size() < 2) continue;
+    PairConvergence c;
+    const DuctPairOutcome* finest = by_a.rbegin()->second;
+    c.la = finest->la, c.dx0_a = finest->dx0_a, c.z0_lead_h = finest->z0_lead_h, c.z0_lag_h = finest->z0_lag_h;
+    for (const auto& [ka, o] : by_a) {
+      c.a.push_back(o->a);
+      c.names.push_back(o->name);
+      c.type.push_back(o->c.type);
+      c.stability.push_back(o->c.stability);
+      c.type_kept = c.type_kept && o->c.type == finest->c.type;
+      c.stability_kept = c.stability_kept && o->c.stability == finest->c.stability;
+    }
+    s.kept_type += c.type_kept;
+    s.kept_stability += c.stability_kept;
+    s.convergence.push_back(c);
+  }
+
+  // Trends at the map resolution.
+  std::map<long long, std::map<long long, double>> frac_by_dx0;  // dx0 -> La -> fraction
+  std::map<long long, std::map<long long, double>> frac_by_la;   // La -> dx0 -> fraction
+  for (const auto& c : s.cells)
+    if (key(c.a) == key(s.map_a) && c.decided) {
+      frac_by_dx0[key(c.dx0_a)][key(c.la)] = c.capture_fraction;
+      frac_by_la[key(c.la)][key(c.dx0_a)] = c.capture_fraction;
+    }
+  auto non_increasing = [](const std::map<long long, double>& m) {
+    double prev = INFINITY;
+    for (const auto& [k, v] : m) {
+      if (v > prev) return false;
+      prev = v;
+    }
+    return true;
+  };
+  for (const auto& [k, m] : frac_by_dx0) s.capture_falls_with_la = s.capture_falls_with_la && non_increasing(m);
+  for (const auto& [k, m] : frac_by_la) s.capture_falls_with_dx0 = s.capture_falls_with_dx0 && non_increasing(m);
+  std::map<long long, double> new_types, symmetry;
+  int partial_below = 0, partial_above = 0;
+  for (const auto& l : s.la) {
+    new_types[key(l.la)] = l.swap_capture + l.pass_capture;
+    if (l.mirror_pairs) symmetry[key(l.la)] = l.mirror_symmetry;
+    (l.la < 100 ? partial_below : partial_above) += l.partially_stable;
+  }
+  s.new_types_fall_with_la = non_increasing(new_types);
+  s.symmetry_grows_as_la_falls = non_increasing(symmetry);
+  s.partially_stable_only_below_100 = partial_above == 0 && partial_below > 0;
+  return s;
+}
+
+}  // namespace softpair::analysis

@@ -1,0 +1,80 @@
+#pragma once
+// The map of pair trajectory types over starts and softness (paper §4.2,
+// Figs. 7-8) and the paper's statements about it, as numbers. Pure
+// functions on classified outcomes (analysis/pair_trajectory.hpp).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "analysis/pair_trajectory.hpp"
+
+namespace softpair::analysis {
+
+struct DuctPairOutcome {
+  std::string name;
+  double la = 0, dx0_a = 0, z0_lead_h = 0, z0_lag_h = 0;  // the start
+  double a = 0;                                          // resolution (lattice spacings per radius)
+  PairClass c;
+};
+
+constexpr int kPairTypes = 7;  // PairType values, Undecided first
+inline int index(PairType t) { return int(t); }
+
+// One panel of Fig. 7: a Laplace number and a starting distance.
+struct PairMapCell {
+  double la = 0, dx0_a = 0, a = 0;
+  int runs = 0, decided = 0, captures = 0, stable = 0, partially_stable = 0;
+  std::array<int, kPairTypes> by_type{};
+  double capture_fraction = 0;  // captures / decided
+};
+
+// Per Laplace number over its panels.
+struct PairMapLa {
+  double la = 0;
+  int runs = 0, decided = 0, captures = 0, swap_capture = 0, pass_capture = 0, partially_stable = 0;
+  int captures_opposite_sides = 0;  // captures started with z0_lead * z0_lag < 0
+  double opposite_side_fraction = 0;  // of the captures
+  // Mirror symmetry in z0_lag: starts (z0_lead, z0_lag) and (z0_lead, -z0_lag),
+  // z0_lag != 0, both decided; how many end alike (both captured or both scattered).
+  int mirror_pairs = 0, mirror_alike = 0;
+  double mirror_symmetry = 0;
+};
+
+// A line of Fig. 8: La, dx0 and z0_lead fixed, z0_lag varied.
+struct PairMapLine {
+  double la = 0, dx0_a = 0, z0_lead_h = 0, a = 0;
+  int stable = 0, partially_stable = 0;
+  double stable_dx_min_a = 0, stable_dx_max_a = 0;    // |dx_eq| over the stable captures
+  double partial_dx_min_a = 0, partial_dx_max_a = 0;  // |dx| over the partially stable ones' last windows
+};
+
+// The same start at several resolutions: does its type hold at the finest?
+struct PairConvergence {
+  double la = 0, dx0_a = 0, z0_lead_h = 0, z0_lag_h = 0;
+  std::vector<double> a;               // ascending
+  std::vector<std::string> names;
+  std::vector<PairType> type;
+  std::vector<PairStability> stability;
+  bool type_kept = true;               // every resolution's type equals the finest one's
+  bool stability_kept = true;
+};
+
+struct PairMapStatements {
+  std::vector<PairMapCell> cells;  // ascending (a, La, dx0)
+  std::vector<PairMapLa> la;       // ascending La, at the map resolution map_a
+  std::vector<PairMapLine> lines;  // ascending (a, La, dx0, z0_lead)
+  std::vector<PairConvergence> convergence;  // starts run at more than one resolution
+  int undecided = 0;
+  // The paper's trends (§4.2), evaluated on the resolution with the most runs:
+  bool capture_falls_with_la = true;    // for each dx0: capture fraction non-increasing in La
+  bool capture_falls_with_dx0 = true;   // for each La: non-increasing in dx0
+  bool new_types_fall_with_la = true;   // swap & capture + pass & capture counts non-increasing in La
+  bool partially_stable_only_below_100 = true;  // none at La >= 100, some below
+  bool symmetry_grows_as_la_falls = true;       // mirror_symmetry non-increasing in La
+  double map_a = 0;                      // that resolution
+  int kept_type = 0, kept_stability = 0; // of the convergence starts
+};
+
+PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes);
+
+}  // namespace softpair::analysis

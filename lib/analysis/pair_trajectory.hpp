@@ -1,0 +1,81 @@
+#pragma once
+// The trajectory type of a capsule pair in a duct (paper §4.2, Table 3,
+// Figs. 6-7): pass, swap or neither, then capture or scatter, and for a
+// capture whether the pair becomes stable or stays partially stable.
+// Pure functions on time series. Axial positions in units of a (unwrapped
+// along the periodic x: a capsule that laps the box keeps counting), lateral
+// positions in units of the duct's half-height h, time in advection times.
+#include <string>
+#include <vector>
+
+namespace softpair::analysis {
+
+struct PairSeries {
+  std::vector<double> t;                // t / t_ad, increasing
+  std::vector<double> x_lead_a, x_lag_a;  // centroid x / a of the initially leading (downstream) and lagging capsule
+  std::vector<double> z_lead_h, z_lag_h;  // centroid z / h from the mid-plane z = 0
+};
+
+// Documented thresholds (README of reproductions/fig07).
+struct PairCriteria {
+  double box_length_a = 0;        // L / a of the periodic duct (required): the nearest image is |dx| <= L/2
+  // Scatter: the nearest-image axial distance reaches this (units of a). It
+  // must exceed every start (7a in Fig. 7) and stay below L/2, so that
+  // neither the partner nor its image is in reach.
+  double scatter_distance_a = 10;
+  // Pass: the axial order flips, dx = x_lead - x_lag below -pass_margin_a.
+  double pass_margin_a = 0.05;
+  // Swap: the distance from the centreline exchanges, d = |z_lag| - |z_lead|
+  // goes from <= -swap_margin_h (the lagging capsule nearer the centre, so
+  // faster, approaching) to >= +swap_margin_h, before any pass and with the
+  // pair within scatter distance. The reverse change (a lagging capsule
+  // migrating in from farther out) is lateral migration, not a swap.
+  double swap_margin_h = 0.05;
+  // Stable: from some time on dx, z_lead and z_lag all change by at most
+  // settle_speed (a per t_ad; lateral speeds converted to a with h_over_a)
+  // between outputs, for settle_window t_ad.
+  double settle_window = 100;
+  double settle_speed_a = 1e-3;
+  double h_over_a = 0;            // h / a (required): lateral speeds in the same units as axial ones (paper Fig. 12c)
+  void validate() const;          // throws std::invalid_argument naming the field
+};
+
+enum class PairType { Undecided, SwapScatter, PassScatter, Capture, Scatter, SwapCapture, PassCapture };
+enum class PairStability { None, Stable, PartiallyStable };
+const char* name(PairType t);       // "swap & scatter", ...
+const char* name(PairStability s);  // "stable", "partially stable", "-"
+bool isCapture(PairType t);
+
+struct PairClass {
+  PairType type = PairType::Undecided;
+  PairStability stability = PairStability::None;
+  bool decided = false;        // the type (and a capture's stability) can no longer change
+  double t_decided = 0;        // first output at which it was decided
+  double t_pass = -1, t_swap = -1, t_scatter = -1;  // first time of each event, -1 never
+  double dx0_a = 0;            // the start: x_lead - x_lag
+  double dx_end_a = 0;         // nearest-image x_lead - x_lag at the last output
+  // Stable pairs: means over the settled window.
+  double t_settled = -1, dx_eq_a = 0, z_lead_eq_h = 0, z_lag_eq_h = 0;
+  // The nearest-image distance |dx| over the last settle_window of the
+  // series (the whole series if shorter): mean, extremes and least-squares
+  // trend, to say how far a pair is from settled or how widely a partially
+  // stable one wanders.
+  double tail_dx_mean_a = 0, tail_dx_min_a = 0, tail_dx_max_a = 0, tail_dx_slope = 0;  // a; a per t_ad
+  std::string reason;          // one line: what decided it
+};
+
+// Classifies the series so far. With at_end = false (a running simulation)
+// an undecided answer means "not yet": scatter is decided when the distance
+// reaches scatter_distance_a, a capture when it has settled. With at_end =
+// true (the run reached its maximum length) a pair still within reach is a
+// capture, partially stable unless settled; its type stays Undecided only
+// when the axial distance is still growing to a new maximum over the last
+// window (it may yet scatter), or the series is shorter than one window.
+// Throws std::invalid_argument on series of unequal length, fewer than 2
+// samples, time not increasing, or a start that is not leading first.
+PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end);
+
+// Nearest periodic image of an axial separation dx in a box of length L.
+double nearestImage(double dx, double box_length);
+
+}  // namespace softpair::analysis

@@ -1,0 +1,123 @@
+// The Fig. 7 map statements (lib/analysis/pair_map.hpp) on synthetic sets of
+// classified outcomes with known counts.
+#include "analysis/pair_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace softpair::analysis;
+
+namespace {
+
+DuctPairOutcome outcome(double la, double dx0, double zl, double zg, PairType t, PairStability st = PairStability::None,
+                    double a = 6, double dx_eq = 3) {
+  DuctPairOutcome o;
+  o.name = "la" + std::to_string(la) + "_dx" + std::to_string(dx0) + "_" + std::to_string(zl) + "_" + std::to_string(zg);
+  o.la = la, o.dx0_a = dx0, o.z0_lead_h = zl, o.z0_lag_h = zg, o.a = a;
+  o.c.type = t;
+  o.c.decided = t != PairType::Undecided;
+  o.c.stability = isCapture(t) ? (st == PairStability::None ? PairStability::Stable : st) : PairStability::None;
+  o.c.dx_eq_a = dx_eq;
+  o.c.tail_dx_min_a = dx_eq - 0.4;
+  o.c.tail_dx_max_a = dx_eq + 0.4;
+  return o;
+}
+
+// La = 1: soft, symmetric in z0_lag, captures nearly everywhere; La = 100:
+// captures only with the capsules on opposite sides.
+std::vector<DuctPairOutcome> syntheticMap() {
+  std::vector<DuctPairOutcome> v;
+  const double zs[] = {-0.4, -0.2, 0.2, 0.4};
+  for (double dx0 : {3.0, 5.0})
+    for (double zg : zs) {
+      // La = 1: all capture at dx0 = 3a; at 5a the |z0_lag| = 0.4 ones scatter (symmetric)
+      const bool cap1 = dx0 == 3 || std::fabs(zg) < 0.3;
+      v.push_back(outcome(1, dx0, 0.2, zg, cap1 ? (zg > 0 ? PairType::PassCapture : PairType::Capture) : PairType::Scatter,
+                          zg == -0.2 ? PairStability::PartiallyStable : PairStability::Stable, 6, 2.5 + 0.25 * (zg + 0.4)));
+      // La = 100: capture only for zg < 0 at dx0 = 3a; nothing at 5a
+      const bool cap100 = dx0 == 3 && zg < 0;
+      v.push_back(outcome(100, dx0, 0.2, zg, cap100 ? PairType::Capture : PairType::SwapScatter, PairStability::Stable, 6, 3.1));
+    }
+  return v;
+}
+
+}  // namespace
+
+TEST(PairMap, CountsPanelsAndChecksThePapersTrends) {
+  const auto s = summarisePairMap(syntheticMap());
+  ASSERT_EQ(s.cells.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.map_a, 6);
+  // cells ascending (a, La, dx0): (1, 3), (1, 5), (100, 3), (100, 5)
+  EXPECT_DOUBLE_EQ(s.cells[0].capture_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(s.cells[1].capture_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(s.cells[2].capture_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(s.cells[3].capture_fraction, 0.0);
+  EXPECT_EQ(s.cells[0].by_type[std::size_t(index(PairType::PassCapture))], 2);
+  EXPECT_EQ(s.cells[0].partially_stable, 1);
+  EXPECT_TRUE(s.capture_falls_with_la);
+  EXPECT_TRUE(s.capture_falls_with_dx0);
+  ASSERT_EQ(s.la.size(), 2u);
+  EXPECT_EQ(s.la[0].pass_capture, 3);  // zg = 0.2, 0.4 at dx0 = 3a; zg = 0.2 at 5a
+  EXPECT_EQ(s.la[1].pass_capture + s.la[1].swap_capture, 0);
+  EXPECT_TRUE(s.new_types_fall_with_la);
+  EXPECT_TRUE(s.partially_stable_only_below_100);
+  // La = 100 captures are all on opposite sides; La = 1 half of them (zg < 0: 4 of 6... see counts)
+  EXPECT_DOUBLE_EQ(s.la[1].opposite_side_fraction, 1.0);
+  EXPECT_NEAR(s.la[0].opposite_side_fraction, 3.0 / 6.0, 1e-12);
+  // Mirror pairs (0.2, 0.4) x 2 panels = 4 per La: La = 1 all alike, La = 100 alike only at 5a.
+  EXPECT_EQ(s.la[0].mirror_pairs, 4);
+  EXPECT_DOUBLE_EQ(s.la[0].mirror_symmetry, 1.0);
+  EXPECT_DOUBLE_EQ(s.la[1].mirror_symmetry, 0.5);
+  EXPECT_TRUE(s.symmetry_grows_as_la_falls);
+  // Fig. 8 line (La = 1, 3a, z0_lead = 0.2): partially stable one at zg = -0.2 (dx 2.55 +- 0.4).
+  bool found = false;
+  for (const auto& l : s.lines)
+    if (l.la == 1 && l.dx0_a == 3) {
+      found = true;
+      EXPECT_EQ(l.partially_stable, 1);
+      EXPECT_NEAR(l.partial_dx_min_a, 2.55 - 0.4, 1e-12);
+      EXPECT_NEAR(l.partial_dx_max_a, 2.55 + 0.4, 1e-12);
+      EXPECT_EQ(l.stable, 3);
+      EXPECT_NEAR(l.stable_dx_min_a, 2.5, 1e-12);
+      EXPECT_NEAR(l.stable_dx_max_a, 2.7, 1e-12);
+    }
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(s.convergence.empty());
+}
+
+TEST(PairMap, FlagsTrendsThatDoNotHold) {
+  auto v = syntheticMap();
+  // La = 100 at 5a captures everything now: more than La = 1 there, and more than at 3a.
+  for (auto& o : v)
+    if (o.la == 100 && o.dx0_a == 5) {
+      o.c.type = PairType::SwapCapture;
+      o.c.stability = PairStability::PartiallyStable;
+    }
+  const auto s = summarisePairMap(v);
+  EXPECT_FALSE(s.capture_falls_with_la);
+  EXPECT_FALSE(s.capture_falls_with_dx0);
+  EXPECT_FALSE(s.new_types_fall_with_la);
+  EXPECT_FALSE(s.partially_stable_only_below_100);
+}
+
+TEST(PairMap, ComparesTheSameStartAcrossResolutions) {
+  auto v = syntheticMap();
+  // Two starts also at a = 8: one keeps its type, one does not; a third keeps
+  // its type but not its stability.
+  v.push_back(outcome(1, 3, 0.2, -0.4, PairType::Capture, PairStability::Stable, 8));
+  v.push_back(outcome(100, 3, 0.2, -0.2, PairType::SwapScatter, PairStability::None, 8));
+  v.push_back(outcome(1, 3, 0.2, -0.2, PairType::Capture, PairStability::Stable, 8));
+  const auto s = summarisePairMap(v);
+  EXPECT_DOUBLE_EQ(s.map_a, 6);  // the resolution with the most runs
+  ASSERT_EQ(s.convergence.size(), 3u);
+  EXPECT_EQ(s.kept_type, 2);
+  EXPECT_EQ(s.kept_stability, 1);
+  for (const auto& c : s.convergence) {
+    ASSERT_EQ(c.a.size(), 2u);
+    EXPECT_DOUBLE_EQ(c.a[0], 6);
+    EXPECT_DOUBLE_EQ(c.a[1], 8);
+  }
+  // the map statements stay those of a = 6
+  EXPECT_EQ(s.la[0].runs, 8);
+}

@@ -1,0 +1,218 @@
+// The pair trajectory classifier (lib/analysis/pair_trajectory.hpp) on
+// synthetic trajectories of every type of the paper's Table 3, with known
+// answers, and on undecided ones.
+#include "analysis/pair_trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+using namespace softpair::analysis;
+
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+
+// Duct of the paper's pair runs in units of a: L = 35a, h = 2.5a.
+PairCriteria criteria() {
+  PairCriteria c;
+  c.box_length_a = 35;
+  c.h_over_a = 2.5;
+  return c;
+}
+
+// A pair with the leading capsule at x = t (moving with the flow) and the
+// lagging one dx(t) behind it; lateral positions z(t) / h.
+PairSeries pair(std::function<double(double)> dx, std::function<double(double)> z_lead,
+                std::function<double(double)> z_lag, double t_end, double dt = 1.0) {
+  PairSeries s;
+  for (double t = 0; t <= t_end + 1e-9; t += dt) {
+    s.t.push_back(t);
+    s.x_lead_a.push_back(t);
+    s.x_lag_a.push_back(t - dx(t));
+    s.z_lead_h.push_back(z_lead(t));
+    s.z_lag_h.push_back(z_lag(t));
+  }
+  return s;
+}
+
+// A smooth step from a to b around t0 with width w.
+double step(double t, double t0, double w, double a, double b) { return a + (b - a) * 0.5 * (1 + std::tanh((t - t0) / w)); }
+// Damped approach to e with an oscillation: e + A exp(-t/T) cos(2 pi t / P).
+double damped(double t, double e, double A, double T, double P) { return e + A * std::exp(-t / T) * std::cos(2 * kPi * t / P); }
+
+}  // namespace
+
+TEST(PairTrajectory, ScatterWhenTheLeaderRunsAway) {
+  // Leading capsule nearer the centre (0.1h) than the lagging one (0.4h):
+  // dx grows at 0.05 a per t_ad and reaches 10a at t = 140.
+  const auto s = pair([](double t) { return 3 + 0.05 * t; }, [](double) { return 0.1; }, [](double) { return 0.4; }, 400);
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_EQ(r.type, PairType::Scatter);
+  EXPECT_TRUE(r.decided);
+  EXPECT_NEAR(r.t_decided, 140, 1.0);
+  EXPECT_LT(r.t_pass, 0);
+  EXPECT_LT(r.t_swap, 0);
+  EXPECT_EQ(r.stability, PairStability::None);
+  // decided as soon as the distance is reached: the same on the series cut there
+  const auto cut = pair([](double t) { return 3 + 0.05 * t; }, [](double) { return 0.1; }, [](double) { return 0.4; }, 141);
+  EXPECT_EQ(classifyPair(cut, criteria(), false).type, PairType::Scatter);
+}
+
+TEST(PairTrajectory, SwapAndScatter) {
+  // The lagging capsule near the centre (-0.1h) approaches the leader at
+  // 0.4h; around t = 40 they exchange their distances from the centre
+  // (lagging to -0.45h, leading to 0.15h); the leader, now faster, leaves.
+  auto dx = [](double t) { return t < 40 ? 3 - 0.04 * t : 1.4 + 0.06 * (t - 40); };
+  const auto s = pair(dx, [](double t) { return step(t, 40, 5, 0.4, 0.15); },
+                      [](double t) { return step(t, 40, 5, -0.1, -0.45); }, 400);
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_EQ(r.type, PairType::SwapScatter);
+  EXPECT_TRUE(r.decided);
+  EXPECT_GT(r.t_swap, 30);
+  EXPECT_LT(r.t_swap, 50);
+  EXPECT_NEAR(r.t_scatter, 40 + (10 - 1.4) / 0.06, 1.0);
+}
+
+TEST(PairTrajectory, PassAndScatter) {
+  // The lagging capsule near the centre overtakes (dx through 0 at t = 60)
+  // and moves away ahead of the former leader.
+  const auto s = pair([](double t) { return 3 - 0.05 * t; }, [](double) { return 0.4; }, [](double) { return 0.05; }, 400);
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_EQ(r.type, PairType::PassScatter);
+  EXPECT_NEAR(r.t_pass, 61, 1.0);  // first output with dx < -0.05a
+  EXPECT_NEAR(r.t_scatter, 260, 1.0);
+  EXPECT_LT(r.dx_end_a, -9.9);
+}
+
+TEST(PairTrajectory, StableCaptureWithADampedOscillation) {
+  // dx = 3a + 1a e^{-t/50} cos(2 pi t / 30): its step falls below 1e-3 a per
+  // t_ad near t* = 50 ln(2 pi / (30 * 1e-3)) = 267; decided one window later.
+  const auto s = pair([](double t) { return damped(t, 3, 1, 50, 30); }, [](double t) { return damped(t, 0.25, 0.05, 50, 30); },
+                      [](double t) { return damped(t, -0.25, -0.05, 50, 30); }, 800);
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_EQ(r.type, PairType::Capture);
+  EXPECT_EQ(r.stability, PairStability::Stable);
+  EXPECT_TRUE(r.decided);
+  EXPECT_GT(r.t_settled, 200);
+  EXPECT_LT(r.t_settled, 280);
+  EXPECT_NEAR(r.t_decided, r.t_settled + 100, 1.0);
+  EXPECT_NEAR(r.dx_eq_a, 3, 2e-3);
+  EXPECT_NEAR(r.z_lead_eq_h, 0.25, 1e-3);
+  EXPECT_NEAR(r.z_lag_eq_h, -0.25, 1e-3);
+  // Before the window is complete it is not yet decided.
+  const auto early = pair([](double t) { return damped(t, 3, 1, 50, 30); },
+                          [](double t) { return damped(t, 0.25, 0.05, 50, 30); },
+                          [](double t) { return damped(t, -0.25, -0.05, 50, 30); }, 300);
+  const auto e = classifyPair(early, criteria(), false);
+  EXPECT_EQ(e.type, PairType::Undecided);
+  EXPECT_FALSE(e.decided);
+}
+
+TEST(PairTrajectory, CaptureAfterMigratingInFromFartherOutIsNoSwap) {
+  // The lagging capsule starts farther out (-0.5h) than the leader (0.2h)
+  // and migrates in to -0.25h while the leader goes out to 0.25h: the order
+  // of their distances changes, but from the lagging capsule farther out,
+  // which is lateral migration, not the swap of Table 3.
+  const auto s = pair([](double t) { return damped(t, 3.2, 0.5, 40, 25); }, [](double t) { return step(t, 30, 10, 0.2, 0.25); },
+                      [](double t) { return step(t, 30, 10, -0.5, -0.25); }, 800);
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_EQ(r.type, PairType::Capture);
+  EXPECT_EQ(r.stability, PairStability::Stable);
+  EXPECT_LT(r.t_swap, 0);
+}
+
+TEST(PairTrajectory, SwapAndCapture) {
+  // Lagging at -0.1h (nearer the centre), leading at 0.35h; they swap
+  // (lagging -0.3h, leading 0.15h) and the lagging capsule then follows at 2.8a.
+  auto dx = [](double t) { return t < 40 ? 3 - 0.03 * t : damped(t - 40, 2.8, -1.0, 40, 25); };
+  const auto s = pair(dx, [](double t) { return step(t, 40, 5, 0.35, 0.15); },
+                      [](double t) { return step(t, 40, 5, -0.1, -0.3); }, 800);
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_EQ(r.type, PairType::SwapCapture);
+  EXPECT_EQ(r.stability, PairStability::Stable);
+  EXPECT_GT(r.t_swap, 30);
+  EXPECT_LT(r.t_swap, 50);
+  EXPECT_NEAR(r.dx_eq_a, 2.8, 5e-3);
+}
+
+TEST(PairTrajectory, PassAndCapture) {
+  // The lagging capsule overtakes (dx through 0 at t = 60) and the former
+  // leader follows it at 2.5a: the distance ends negative.
+  auto dx = [](double t) { return t < 70 ? 3 - 0.05 * t : damped(t - 70, -2.5, 2.0, 40, 30); };
+  const auto s = pair(dx, [](double t) { return step(t, 60, 10, 0.4, 0.2); },
+                      [](double t) { return step(t, 60, 10, 0.05, 0.3); }, 900);
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_EQ(r.type, PairType::PassCapture);
+  EXPECT_EQ(r.stability, PairStability::Stable);
+  EXPECT_NEAR(r.t_pass, 61, 1.0);
+  EXPECT_NEAR(r.dx_eq_a, -2.5, 5e-3);
+}
+
+TEST(PairTrajectory, PartiallyStableOnlyAtTheEnd) {
+  // A persistent oscillation 3a +- 0.4a (period 40): bounded, never settled.
+  auto dx = [](double t) { return 3 + 0.4 * std::sin(2 * kPi * t / 40); };
+  const auto s = pair(dx, [](double t) { return 0.1 + 0.02 * std::sin(2 * kPi * t / 40); },
+                      [](double t) { return -0.1 + 0.02 * std::sin(2 * kPi * t / 40); }, 1000);
+  const auto running = classifyPair(s, criteria(), false);
+  EXPECT_EQ(running.type, PairType::Undecided);
+  EXPECT_FALSE(running.decided);
+  const auto r = classifyPair(s, criteria(), true);
+  EXPECT_EQ(r.type, PairType::Capture);
+  EXPECT_EQ(r.stability, PairStability::PartiallyStable);
+  EXPECT_TRUE(r.decided);
+  EXPECT_NEAR(r.tail_dx_min_a, 2.6, 0.01);
+  EXPECT_NEAR(r.tail_dx_max_a, 3.4, 0.01);
+  // the last window [900, 1000] holds 2.5 periods: its mean is
+  // 3 + 0.4 (40 / 2 pi) (cos 45 pi - cos 50 pi) / 100 = 3 - 0.0509
+  EXPECT_NEAR(r.tail_dx_mean_a, 3 - 0.8 * 40 / (2 * kPi) / 100, 2e-3);
+}
+
+TEST(PairTrajectory, UndecidedWhileStillSeparatingOrTooShort) {
+  // Slowly separating (0.004 a per t_ad, 7a at t = 1000): it may scatter yet.
+  const auto s = pair([](double t) { return 3 + 0.004 * t; }, [](double) { return 0.2; }, [](double) { return 0.3; }, 1000);
+  const auto r = classifyPair(s, criteria(), true);
+  EXPECT_EQ(r.type, PairType::Undecided);
+  EXPECT_FALSE(r.decided);
+  EXPECT_NEAR(r.tail_dx_slope, 0.004, 1e-6);
+  // Shorter than one settle window: nothing to say, even at the end.
+  const auto shorty = pair([](double t) { return 3 + 0.4 * std::sin(t); }, [](double) { return 0.2; }, [](double) { return -0.2; }, 50);
+  EXPECT_EQ(classifyPair(shorty, criteria(), true).type, PairType::Undecided);
+}
+
+TEST(PairTrajectory, CountsDistancesThroughTheNearestImage) {
+  EXPECT_DOUBLE_EQ(nearestImage(34, 35), -1);
+  EXPECT_DOUBLE_EQ(nearestImage(-18, 35), 17);
+  EXPECT_DOUBLE_EQ(nearestImage(3, 35), 3);
+  // The lagging capsule's coordinate one period behind (x_lead - x_lag =
+  // 38a): the pair starts 3a apart, and a pass is still a pass.
+  auto s = pair([](double t) { return 3 - 0.05 * t; }, [](double) { return 0.4; }, [](double) { return 0.05; }, 400);
+  for (auto& x : s.x_lag_a) x -= 35;
+  const auto r = classifyPair(s, criteria(), false);
+  EXPECT_NEAR(r.dx0_a, 3, 1e-12);
+  EXPECT_EQ(r.type, PairType::PassScatter);
+  EXPECT_NEAR(r.t_pass, 61, 1.0);
+}
+
+TEST(PairTrajectory, RejectsBadInput) {
+  auto s = pair([](double) { return 3; }, [](double) { return 0.2; }, [](double) { return -0.2; }, 10);
+  PairCriteria c = criteria();
+  c.box_length_a = 0;
+  EXPECT_THROW(classifyPair(s, c, false), std::invalid_argument);
+  c = criteria();
+  c.scatter_distance_a = 20;  // beyond L/2 = 17.5
+  EXPECT_THROW(classifyPair(s, c, false), std::invalid_argument);
+  c = criteria();
+  c.h_over_a = 0;
+  EXPECT_THROW(classifyPair(s, c, false), std::invalid_argument);
+  auto bad = s;
+  bad.z_lag_h.pop_back();
+  EXPECT_THROW(classifyPair(bad, criteria(), false), std::invalid_argument);
+  auto behind = pair([](double) { return -3; }, [](double) { return 0.2; }, [](double) { return -0.2; }, 10);
+  EXPECT_THROW(classifyPair(behind, criteria(), false), std::invalid_argument);
+  auto back = s;
+  back.t[3] = back.t[2];
+  EXPECT_THROW(classifyPair(back, criteria(), false), std::invalid_argument);
+}

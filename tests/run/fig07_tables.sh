@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Fig. 7's run tables (issue 16): make_tables.py regenerates the committed
+# runs.tsv and convergence.tsv byte for byte; the sweep reads 549 distinct
+# runs, none the mirror duplicate of another (leading capsule on the
+# centreline and the lagging one below it), with every La x dx0 panel at 61
+# starts; the convergence table holds 20 starts at a = 6 and 8.
+# usage: fig07_tables.sh softpair repository-root
+set -u
+sp="$1"; root="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+(cd "$work" && /usr/bin/python3 "$root/reproductions/fig07/make_tables.py") || fail=1
+check "runs.tsv regenerates byte for byte" 'cmp "$work/runs.tsv" "$root/reproductions/fig07/runs.tsv"'
+check "convergence.tsv regenerates byte for byte" 'cmp "$work/convergence.tsv" "$root/reproductions/fig07/convergence.tsv"'
+list=$("$sp" sweep "$root/reproductions/fig07/sweep.toml" --list --out "$work/none" 2>&1)
+names=$(awk '{print $1}' <<<"$list")
+check "549 runs, names distinct" '[ "$(wc -l <<<"$names")" = 549 ] && [ "$(sort -u <<<"$names" | wc -l)" = 549 ]'
+check "no mirror duplicate (lead0 with a negative lag)" '! grep -q "_lead0_lag-" <<<"$names"'
+check "61 starts in each of the 9 panels" \
+  '[ "$(sed "s/_lead.*//" <<<"$names" | sort | uniq -c | awk "\$1 == 61" | wc -l)" = 9 ]'
+conv=$("$sp" sweep "$root/reproductions/fig07/convergence.toml" --list --out "$work/none" 2>&1 | awk '{print $1}')
+check "convergence: 20 starts at a = 6 and at a = 8" \
+  '[ "$(grep -c "_a6$" <<<"$conv")" = 20 ] && [ "$(grep -c "_a8$" <<<"$conv")" = 20 ]'
+exit $fail
