@@ -51,26 +51,30 @@ def main():
     starts += [(1, 3, 0.1, -0.3), (1, 3, 0.0, 0.5), (1, 7, 0.2, -0.2), (1, 7, 0.4, 0.0),
                (10, 5, 0.2, -0.2), (10, 5, 0.0, 0.3), (100, 5, 0.2, -0.2), (100, 5, 0.3, 0.1)]
     assert len(starts) == 20
-    # Resolutions: a = 6 at Ma = 0.1 (tau capped) and at the paper's tau = 1
-    # (Ma = 0.19), a = 8 (Ma = 0.1), and a = 12 (tau = 1, Ma = 0.096) for four.
-    # The radius correction keeps the hydrodynamic radius at the paper's own
-    # (delta(a) - (a/16) delta(16), validation/capsule_shear/radius/README.md).
+    # Resolutions (the tier is a = 8 with 1280 faces at the paper's tau = 1,
+    # Ma = 0.144): a = 8 for all 20; a = 8 at Ma = 0.1 (tau 0.79) and
+    # a = 12 with 5120 faces (tau = 1, Ma = 0.096) for the eight Fig. 8 starts
+    # marked `fine`; a = 6 (1280 faces, Ma = 0.19) for four, to chart where
+    # the mesh buckles (README). The radius correction keeps the
+    # hydrodynamic radius at the paper's own (delta(a) - (a/16) delta(16),
+    # validation/capsule_shear/radius/README.md).
     res = {
-        "a6": ["numerics.a=6", "numerics.hydrodynamic_radius_correction=0.315"],
-        "a6tau1": ["numerics.a=6", "numerics.hydrodynamic_radius_correction=0.315", "numerics.max_mach=0.2"],
-        "a8": ["numerics.a=8", "numerics.hydrodynamic_radius_correction=0.21"],
-        "a12": ["numerics.a=12", "numerics.hydrodynamic_radius_correction=0.14"],
+        "a8": ["numerics.a=8", "numerics.max_mach=0.2", "numerics.hydrodynamic_radius_correction=0.21"],
+        "a8ma0.1": ["numerics.a=8", "numerics.hydrodynamic_radius_correction=0.21"],
+        "a12": ["numerics.a=12", "numerics.hydrodynamic_radius_correction=0.136"],
+        "a6": ["numerics.a=6", "numerics.max_mach=0.2", "numerics.hydrodynamic_radius_correction=0.315"],
     }
-    faces = {"a6": 1280, "a6tau1": 1280, "a8": 1280, "a12": 5120}
-    fine = {(10, 3, 0.2, -0.3), (100, 3, 0.2, -0.3), (10, 3, 0.2, 0.3), (100, 3, 0.2, 0.1)}
+    faces = {"a8": 1280, "a8ma0.1": 1280, "a12": 5120, "a6": 1280}
+    fine = {(la, 3, 0.2, zg) for la in (10, 100) for zg in (-0.5, -0.1, 0.1, 0.5)}
+    coarse = {(10, 3, 0.2, -0.3), (100, 3, 0.2, -0.3), (10, 3, 0.2, 0.3), (100, 3, 0.2, 0.3)}
     conv = []
     for st in starts:
         name, sets = row(*st)
         for tag, r in res.items():
-            if tag == "a12" and st not in fine:
+            if tag in ("a12", "a8ma0.1") and st not in fine:
                 continue
-            if tag == "a6tau1" and st[0] == 1:
-                continue  # tau = 1 vs Ma 0.1: the La = 10 and 100 starts
+            if tag == "a6" and st not in coarse:
+                continue
             conv.append((f"{name}_{tag}", r + [f"capsule.{k}.faces={faces[tag]}" for k in (0, 1)] + sets))
     write("convergence.tsv", conv, "# Fig. 7 convergence check: name, overrides (written by make_tables.py)\n")
 

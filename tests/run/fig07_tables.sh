@@ -3,7 +3,7 @@
 # runs.tsv and convergence.tsv byte for byte; the sweep reads 549 distinct
 # runs, none the mirror duplicate of another (leading capsule on the
 # centreline and the lagging one below it), with every La x dx0 panel at 61
-# starts; the convergence table holds 20 starts at a = 6 and 8.
+# starts; the convergence table holds 20 starts at a = 8, eight at a = 12.
 # usage: fig07_tables.sh softpair repository-root
 set -u
 sp="$1"; root="$2"
@@ -21,6 +21,6 @@ check "no mirror duplicate (lead0 with a negative lag)" '! grep -q "_lead0_lag-"
 check "61 starts in each of the 9 panels" \
   '[ "$(sed "s/_lead.*//" <<<"$names" | sort | uniq -c | awk "\$1 == 61" | wc -l)" = 9 ]'
 conv=$("$sp" sweep "$root/reproductions/fig07/convergence.toml" --list --out "$work/none" 2>&1 | awk '{print $1}')
-check "convergence: 20 starts at a = 6 and at a = 8" \
-  '[ "$(grep -c "_a6$" <<<"$conv")" = 20 ] && [ "$(grep -c "_a8$" <<<"$conv")" = 20 ]'
+check "convergence: 20 starts at a = 8, eight at a = 12" \
+  '[ "$(grep -c "_a8$" <<<"$conv")" = 20 ] && [ "$(grep -c "_a12$" <<<"$conv")" = 8 ]'
 exit $fail
