@@ -11,6 +11,7 @@ add_library(softpair_lib STATIC
   analysis/duct_pair_summary.cpp
   analysis/fit.cpp
   analysis/migration.cpp
+  analysis/oscillation.cpp
   analysis/pair_map.cpp
   analysis/pair_trajectory.cpp
   analysis/shear_pair.cpp
