@@ -216,11 +216,20 @@ SweepSpec loadSweep(const std::string& path) {
     }
   }
   const auto& t = root.as_table();
-  r.onlyKeys(t, "", {"scene", "tiers", "default_tier", "results", "rows", "table", "product", "post"});
+  r.onlyKeys(t, "", {"scene", "scenes", "tiers", "default_tier", "results", "rows", "table", "product", "post"});
   const auto rel = [&](const std::string& p) { return (fs::path(s.dir) / p).lexically_normal().string(); };
   s.scene_path = rel(r.str(t, "", "scene", true));
   if (!fs::is_regular_file(s.scene_path)) r.bad("scene", "no scene file " + s.scene_path);
   s.scene_text = readText(s.scene_path);
+  if (const auto sc = t.find("scenes"); sc != t.end()) {
+    if (!sc->second.is_table()) r.bad("scenes", "must be a table of name = \"scene file\"");
+    for (const auto& [name, v] : sc->second.as_table()) {
+      if (!v.is_string()) r.bad("scenes." + name, "must be a scene file path");
+      const std::string path = rel(v.as_string());
+      if (!fs::is_regular_file(path)) r.bad("scenes." + name, "no scene file " + path);
+      s.scenes[name] = {path, readText(path)};
+    }
+  }
   const auto tiers = t.find("tiers");
   if (tiers == t.end() || !tiers->second.is_table() || tiers->second.as_table().empty())
     r.bad("tiers", "missing: a table of tier name = [overrides]");
@@ -250,7 +259,22 @@ SweepSpec loadSweep(const std::string& path) {
   if (const std::string table = r.str(t, "", "table", false); !table.empty()) readTable(r, rel(table), s.rows);
   if (s.rows.empty()) r.bad("rows", "the sweep has no runs (give [product], rows or table)");
   std::set<std::string> names;
-  for (const auto& row : s.rows) {
+  for (auto& row : s.rows) {
+    // scene=NAME picks one of [scenes]; it is not a scene override.
+    row.scene_path = s.scene_path;
+    row.scene_text = s.scene_text;
+    for (auto it = row.overrides.begin(); it != row.overrides.end();) {
+      if (it->rfind("scene=", 0) != 0) {
+        ++it;
+        continue;
+      }
+      const std::string name = it->substr(6);
+      const auto sc = s.scenes.find(name);
+      if (sc == s.scenes.end()) r.bad("rows", "run '" + row.name + "' names scene '" + name + "', not one of [scenes]");
+      row.scene_path = sc->second.first;
+      row.scene_text = sc->second.second;
+      it = row.overrides.erase(it);
+    }
     checkName(r, "rows", row.name);
     if (!names.insert(row.name).second) r.bad("rows", "run name '" + row.name + "' appears twice");
   }
@@ -411,10 +435,12 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   for (const auto& row : spec.rows) {
     Entry e;
     e.row.name = row.name;
+    e.row.scene_path = row.scene_path;
+    e.row.scene_text = row.scene_text;
     e.row.overrides = tier_overrides;
     e.row.overrides.insert(e.row.overrides.end(), row.overrides.begin(), row.overrides.end());
     try {
-      scene::derive(scene::parseScene(spec.scene_text, spec.scene_path, e.row.overrides));
+      scene::derive(scene::parseScene(e.row.scene_text, e.row.scene_path, e.row.overrides));
     } catch (const std::exception& x) {
       throw std::invalid_argument("sweep " + spec.path + ": run '" + row.name + "' (tier " + tier + "): " + x.what());
     }
@@ -441,7 +467,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
       } catch (const std::exception&) {
         e.state = "unreadable";
       }
-      const bool same = readText(sceneCopyPath(e.dir)) == spec.scene_text && fs::exists(overridesPath(e.dir)) &&
+      const bool same = readText(sceneCopyPath(e.dir)) == e.row.scene_text && fs::exists(overridesPath(e.dir)) &&
                         sameOverrides(readOverrides(e.dir), e.row.overrides);
       if (opt.list) {
         if (!same && e.state != "missing") e.state = "stale (" + e.state + ")";
@@ -530,7 +556,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
       std::vector<std::string> argv = {opt.executable, "run"};
       if (e.action == "resume") argv.insert(argv.end(), {"--resume", e.dir});
       else {
-        argv.insert(argv.end(), {spec.scene_path, "--out", e.dir, "--no-csv"});
+        argv.insert(argv.end(), {e.row.scene_path, "--out", e.dir, "--no-csv"});
         for (const auto& o : e.row.overrides) argv.insert(argv.end(), {"--set", o});
       }
       argv.insert(argv.end(), {"--checkpoint-seconds", ckpt});

@@ -13,6 +13,7 @@
 // is moved aside to OUT/.stale/<name> and started again, so changing a tier or
 // a row re-runs exactly the runs it changes. Runs are child processes of the
 // same executable, `jobs` at a time (one OpenMP thread each when jobs > 1).
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,11 +23,16 @@ namespace softpair::run {
 struct SweepRow {
   std::string name;                    // the run directory's name
   std::vector<std::string> overrides;  // section.key=value, applied after the tier's
+  // The scene the row starts from: the sweep's `scene`, or one of its
+  // `[scenes]` chosen by a `scene=NAME` field among the row's overrides
+  // (a figure whose runs need two scenes: pairs and single capsules).
+  std::string scene_path, scene_text;
 };
 
 struct SweepSpec {
   std::string path, dir;                 // the sweep file and its folder (absolute)
-  std::string scene_path, scene_text;    // the scene every row starts from
+  std::string scene_path, scene_text;    // the scene every row starts from unless it names another
+  std::map<std::string, std::pair<std::string, std::string>> scenes;  // [scenes] name -> (path, text)
   std::vector<std::pair<std::string, std::vector<std::string>>> tiers;  // sorted by name
   std::string default_tier;              // --tier when none is given
   std::string results;                   // --out default: results/<tier> (absolute; empty: none)

@@ -158,6 +158,23 @@ out=$("$sp" sweep "$work/fig/product.toml" --tier t --out "$work/p" --list 2>&1)
 check "product: rows in order, exclusion applied, overrides substituted" \
   '[ $rc -eq 0 ] && [ "$(awk "{print \$1}" <<<"$out" | tr "\n" " ")" = "re0.1_nh re0.1_skalak re0.2_nh " ] && grep -q "re0.1_skalak .*flow.Re_p=0.1.*capsule.0.law=\"skalak\"" <<<"$out" && [ ! -e "$work/p" ]'
 
+# Two scenes in one sweep ([scenes], a row's scene=NAME): pairs and single
+# capsules of one figure. Each run records its own scene; a rerun reuses both.
+sed 's/Re_p = 0.1/Re_p = 0.15/' "$work/fig/scene.toml" > "$work/fig/other.toml"
+cat > "$work/fig/two.toml" <<'TOML'
+scene = "scene.toml"
+rows = [["a"], ["b", "scene=other", "capsule.0.Ca=0.2"]]
+[scenes]
+other = "other.toml"
+[tiers]
+t = []
+TOML
+"$sp" sweep "$work/fig/two.toml" --tier t --out "$work/two" -j 2 > "$work/log_two" 2>&1; rc=$?
+check "[scenes]: each row runs from its scene, recorded in its directory" \
+  '[ $rc -eq 0 ] && cmp -s "$work/two/a/scene.toml" "$work/fig/scene.toml" && cmp -s "$work/two/b/scene.toml" "$work/fig/other.toml" && ! grep -q "scene=" "$work/two/b/overrides.txt" && grep -q "capsule.0.Ca=0.2" "$work/two/b/overrides.txt"'
+"$sp" sweep "$work/fig/two.toml" --tier t --out "$work/two" -j 2 > "$work/log_two2" 2>&1; rc=$?
+check "[scenes]: a rerun reuses both runs" '[ $rc -eq 0 ] && ! grep -q "starting\|resuming\|moved to" "$work/log_two2"'
+
 # Bad sweep files: one line, exit 2, the key named, nothing run.
 expect() {  # expect "message part" sweep-file-text [args]
   local want="$1" text="$2"; shift 2
@@ -175,5 +192,7 @@ expect "run name 'a' appears twice" $'scene = "scene.toml"\nrows = [["a"], ["a"]
 expect "run name '../x' must be" $'scene = "scene.toml"\nrows = [["../x"]]\n[tiers]\nt = []' --tier t
 expect "no tier 'u' (tiers: t)" $'scene = "scene.toml"\nrows = [["a"]]\n[tiers]\nt = []' --tier u
 expect "key 'product.exclude': 'zz' is not a generated run name" $'scene = "scene.toml"\n[tiers]\nt = []\n[product]\nname = "r{x}"\nexclude = ["zz"]\n[[product.axis]]\nname = "x"\nvalues = [1]\nset = []' --tier t
+expect "key 'rows': run 'a' names scene 'x', not one of" $'scene = "scene.toml"\nrows = [["a", "scene=x"]]\n[tiers]\nt = []' --tier t
+expect "key 'scenes.s': no scene file" $'scene = "scene.toml"\nrows = [["a"]]\n[scenes]\ns = "nope.toml"\n[tiers]\nt = []' --tier t
 expect "run 'a' (tier t): scene key 'flow.Re_q': unknown key" $'scene = "scene.toml"\nrows = [["a", "flow.Re_q=1"]]\n[tiers]\nt = []' --tier t
 exit $fail
