@@ -265,8 +265,6 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   if (s.stop_when != StopWhen::Never && s.stop_window < 2 * s.output_every)
     bad("run.stop_window", "must span at least two outputs (run.output_every)");
   s.stop_scatter_distance = number(rn, "run", "stop_scatter_distance", 10, false, 0, 1e4, true);
-  if (rn.find("stop_scatter_distance") != rn.end() && s.stop_when != StopWhen::PairDecided)
-    bad("run.stop_scatter_distance", "only means something with stop_when = \"pair_decided\"");
   if (s.stop_when == StopWhen::PairDecided && !(s.stop_scatter_distance < 0.5 * s.box[0]))
     bad("run.stop_scatter_distance", "must be below half the box length (" + std::to_string(0.5 * s.box[0]) +
                                          " a): farther, the nearest image is the partner's other side");

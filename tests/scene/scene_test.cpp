@@ -310,7 +310,8 @@ advection_times = 50
   EXPECT_EQ(parseScene(two, "pair.toml", {"run.stop_when=\"pair_decided\""}).stop_scatter_distance, 10.0);
   expectRefusal(kDuct, {pair[0]}, "run.stop_when");                                        // one capsule
   expectRefusal(two, {pair[0], "run.stop_scatter_distance=18.0"}, "run.stop_scatter_distance");  // beyond L/2 = 17.5a
-  expectRefusal(two, {"run.stop_scatter_distance=8.0"}, "run.stop_scatter_distance");      // without the rule
+  // harmless without the rule (a pair scene run with stop_when = "never")
+  EXPECT_EQ(parseScene(two, "pair.toml", {"run.stop_scatter_distance=8.0"}).stop_when, StopWhen::Never);
   expectRefusal(two, {pair[0], "run.stop_scatter_distance=0"}, "run.stop_scatter_distance");
 }
 }  // namespace
