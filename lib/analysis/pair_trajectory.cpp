@@ -55,6 +55,15 @@ bool isCapture(PairType t) {
 
 double nearestImage(double dx, double box_length) { return dx - box_length * std::round(dx / box_length); }
 
+namespace {
+// Whether the axial order flipped anywhere in the series (a pass approaches).
+bool passed_any(const PairSeries& s, double offset, const PairCriteria& c) {
+  for (std::size_t i = 0; i < s.t.size(); ++i)
+    if (s.x_lead_a[i] - s.x_lag_a[i] - offset < -c.pass_margin_a) return true;
+  return false;
+}
+}  // namespace
+
 PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) {
   c.validate();
   const std::size_t n = s.t.size();
@@ -94,6 +103,14 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
     }
   }
   const bool passed = r.t_pass >= 0, swapped = r.t_swap >= 0;
+
+  r.dx_min_a = INFINITY;
+  r.dx_max_a = 0;
+  for (std::size_t i = 0; i <= last; ++i) {
+    r.dx_min_a = std::min(r.dx_min_a, std::fabs(dx[i]));
+    r.dx_max_a = std::max(r.dx_max_a, std::fabs(dx[i]));
+  }
+  r.approached = r.dx_min_a < r.dx0_a - 0.1 || passed_any(s, offset, c);
 
   // The tail: |dx| over the last window of what was classified.
   {

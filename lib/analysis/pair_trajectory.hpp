@@ -54,6 +54,12 @@ struct PairClass {
   double t_pass = -1, t_swap = -1, t_scatter = -1;  // first time of each event, -1 never
   double dx0_a = 0;            // the start: x_lead - x_lag
   double dx_end_a = 0;         // nearest-image x_lead - x_lag at the last output
+  // The whole classified series' nearest-image |dx|: its extremes, and whether
+  // the lagging capsule ever approached (|dx| below dx0 - 0.1a) — a pair that
+  // only drifted apart and then froze (both capsules on the centreline, as
+  // soft capsules end) is a capture by the distance rule but never interacted closely.
+  double dx_min_a = 0, dx_max_a = 0;
+  bool approached = false;
   // Stable pairs: means over the settled window.
   double t_settled = -1, dx_eq_a = 0, z_lead_eq_h = 0, z_lag_eq_h = 0;
   // The nearest-image distance |dx| over the last settle_window of the

@@ -56,6 +56,8 @@ TEST(PairTrajectory, ScatterWhenTheLeaderRunsAway) {
   EXPECT_LT(r.t_pass, 0);
   EXPECT_LT(r.t_swap, 0);
   EXPECT_EQ(r.stability, PairStability::None);
+  EXPECT_FALSE(r.approached);
+  EXPECT_NEAR(r.dx_max_a, 10, 0.06);
   // decided as soon as the distance is reached: the same on the series cut there
   const auto cut = pair([](double t) { return 3 + 0.05 * t; }, [](double) { return 0.1; }, [](double) { return 0.4; }, 141);
   EXPECT_EQ(classifyPair(cut, criteria(), false).type, PairType::Scatter);
@@ -136,6 +138,8 @@ TEST(PairTrajectory, SwapAndCapture) {
   EXPECT_GT(r.t_swap, 30);
   EXPECT_LT(r.t_swap, 50);
   EXPECT_NEAR(r.dx_eq_a, 2.8, 5e-3);
+  EXPECT_TRUE(r.approached);
+  EXPECT_NEAR(r.dx_min_a, 1.8, 0.01);  // 3a - 0.03 * 40 = 1.8a at the swap
 }
 
 TEST(PairTrajectory, PassAndCapture) {
