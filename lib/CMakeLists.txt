@@ -12,6 +12,8 @@ add_library(softpair_lib STATIC
   analysis/fit.cpp
   analysis/migration.cpp
   analysis/oscillation.cpp
+  analysis/pair_dynamics.cpp
+  analysis/pair_dynamics_summary.cpp
   analysis/pair_map.cpp
   analysis/pair_trajectory.cpp
   analysis/shear_pair.cpp

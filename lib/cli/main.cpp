@@ -16,6 +16,7 @@
 
 #include "analysis/duct_migration_summary.hpp"
 #include "analysis/duct_pair_summary.hpp"
+#include "analysis/pair_dynamics_summary.hpp"
 #include "analysis/shear_pair_summary.hpp"
 #include "cli/args.hpp"
 #include "io/json.hpp"
@@ -57,7 +58,8 @@ commands:
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
-  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair --out DIR RUN_DIR...
+  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair|pair-dynamics --out DIR RUN_DIR...
+             (pair-dynamics: --vary La|z0|dx0, the parameter the figure varies)
              [--reference CSV --reference-run NAME --reference-strain-max S]
              (duct-migration: --reference-run NAME adds errors against that run)
   version    print the git commit and build
@@ -299,9 +301,10 @@ int analyse(cli::Args& a) {
   ref.run = a.text("reference-run", "");
   ref.strain_max = a.number("reference-strain-max", ref.strain_max);
   const std::string out = a.text("out", "");
+  const std::string vary = a.text("vary", "La");
   auto args = a.positionals();
   a.finish();
-  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration or duct-pair");
+  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration, duct-pair or pair-dynamics");
   const std::string kind = args.front();
   args.erase(args.begin());
   if (out.empty()) throw std::invalid_argument("analyse " + kind + " needs --out DIR");
@@ -336,6 +339,14 @@ int analyse(cli::Args& a) {
                 captures, s.statements.undecided, s.statements.map_a, out.c_str());
     return 0;
   }
+  if (kind == "pair-dynamics") {
+    const auto s = analysis::summarisePairDynamics(runs, analysis::parsePairVary(vary));
+    io::writeTextAtomically(out + "/summary.json", s.json);
+    io::writeTextAtomically(out + "/dynamics.dat", s.table);
+    std::printf("pair-dynamics: %d pairs (%d stable), %d single capsules, %d failed -> %s/summary.json, dynamics.dat\n",
+                s.pairs, s.stable, s.singles, s.failed, out.c_str());
+    return 0;
+  }
   if (kind == "speed-accuracy") {
     if (ref.run.empty()) throw std::invalid_argument("analyse speed-accuracy needs --reference-run NAME");
     const auto s = analysis::summariseSpeedAccuracy(runs, ref.run, ref);
@@ -344,7 +355,7 @@ int analyse(cli::Args& a) {
     std::printf("speed-accuracy: %zu runs -> %s/speed_accuracy.json, speed_accuracy.dat\n", runs.size(), out.c_str());
     return 0;
   }
-  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy, duct-migration or duct-pair)");
+  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy, duct-migration, duct-pair or pair-dynamics)");
 }
 
 }  // namespace
