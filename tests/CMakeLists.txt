@@ -46,7 +46,8 @@ add_test(NAME run_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume.sh $<TAR
 set_tests_properties(run_resume PROPERTIES TIMEOUT 600)
 add_test(NAME scene_shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/shipped_scenes.sh $<TARGET_FILE:softpair>
          ${CMAKE_SOURCE_DIR}/data/scenes ${CMAKE_SOURCE_DIR}/reproductions/fig02/scenes
-         ${CMAKE_SOURCE_DIR}/reproductions/fig04/scenes ${CMAKE_SOURCE_DIR}/reproductions/fig07/scenes)
+         ${CMAKE_SOURCE_DIR}/reproductions/fig04/scenes ${CMAKE_SOURCE_DIR}/reproductions/fig07/scenes
+         ${CMAKE_SOURCE_DIR}/reproductions/fig09/scenes)
 # Sweeps (issue 14): reuse, re-run on changed overrides, resume after SIGTERM
 # and SIGKILL (bit-identical), failures kept, status file, bad sweep files.
 add_test(NAME run_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/sweep.sh $<TARGET_FILE:softpair>)

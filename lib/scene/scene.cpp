@@ -116,6 +116,12 @@ void applyOverride(toml::value& root, const std::string& spec) {
   for (std::string p; std::getline(ps, p, '.');) parts.push_back(p);
   if (parts.size() == 3 && parts[0] == "capsule") {
     auto& caps = root.as_table()["capsule"];
+    // capsule.*.key: every capsule (a tier's mesh, shared by scenes with one and two capsules)
+    if (parts[1] == "*") {
+      if (!caps.is_array() || caps.as_array().empty()) throw std::invalid_argument("--set '" + spec + "': no capsules");
+      for (auto& c : caps.as_array()) c.as_table()[parts[2]] = parsed;
+      return;
+    }
     std::size_t n;
     try {
       n = std::stoul(parts[1]);
@@ -127,7 +133,7 @@ void applyOverride(toml::value& root, const std::string& spec) {
     caps.as_array()[n].as_table()[parts[2]] = parsed;
     return;
   }
-  if (parts.size() != 2) throw std::invalid_argument("--set '" + spec + "': key must be section.key or capsule.N.key");
+  if (parts.size() != 2) throw std::invalid_argument("--set '" + spec + "': key must be section.key, capsule.N.key or capsule.*.key");
   auto& sec = root.as_table()[parts[0]];
   if (!sec.is_table()) sec = toml::table{};
   sec.as_table()[parts[1]] = parsed;

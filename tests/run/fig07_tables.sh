@@ -3,7 +3,8 @@
 # runs.tsv and convergence.tsv byte for byte; the sweep reads 549 distinct
 # runs, none the mirror duplicate of another (leading capsule on the
 # centreline and the lagging one below it), with every La x dx0 panel at 61
-# starts; the convergence table holds 20 starts at a = 8, eight at a = 12.
+# starts; the convergence table holds 20 starts at a = 8, eight at a = 12; the
+# pair-dynamics sets A, B, D regenerate and list their pairs and single capsules.
 # usage: fig07_tables.sh softpair repository-root
 set -u
 sp="$1"; root="$2"
@@ -23,4 +24,15 @@ check "61 starts in each of the 9 panels" \
 conv=$("$sp" sweep "$root/reproductions/fig07/convergence.toml" --list --out "$work/none" 2>&1 | awk '{print $1}')
 check "convergence: 20 starts at a = 8, eight at a = 12" \
   '[ "$(grep -c "_a8$" <<<"$conv")" = 20 ] && [ "$(grep -c "_a12$" <<<"$conv")" = 8 ]'
+# The pair-dynamics sets (issue 17): ../fig09/make_tables.py writes sets A, B, D.
+mkdir -p "$work/sets/fig09" "$work/sets/fig16" "$work/sets/fig11"
+cp "$root/reproductions/fig09/make_tables.py" "$work/sets/fig09/"
+(cd "$work/sets/fig09" && /usr/bin/python3 make_tables.py) || fail=1
+for f in fig09 fig16 fig11; do
+  check "$f/runs.tsv regenerates byte for byte" 'cmp "$work/sets/$f/runs.tsv" "$root/reproductions/$f/runs.tsv"'
+done
+count() { "$sp" sweep "$root/reproductions/$1/sweep.toml" --list --out "$work/none" 2>&1 | awk '{print $1}' | grep -c "$2"; }
+check "set A: 11 pairs and 11 single capsules" '[ "$(count fig09 ^pair_)" = 11 ] && [ "$(count fig09 ^single_)" = 11 ]'
+check "set D: 8 pairs and 8 single capsules" '[ "$(count fig16 ^pair_)" = 8 ] && [ "$(count fig16 ^single_)" = 8 ]'
+check "set B: 2 pairs and the single capsule" '[ "$(count fig11 ^pair_)" = 2 ] && [ "$(count fig11 ^single)" = 1 ]'
 exit $fail

@@ -282,6 +282,35 @@ TEST(Scene, StopWhenKeys) {
   expectRefusal(kDuct, {"run.stop_speed=-1"}, "run.stop_speed");
 }
 
+// capsule.*.key sets a key of every capsule (a tier shared by scenes with
+// one and with two capsules).
+TEST(Scene, OverrideOfEveryCapsule) {
+  const std::string two = R"(
+[scene]
+kind = "duct"
+[flow]
+Re_c = 10
+[box]
+size = [35.0, 10.0, 5.0]
+[numerics]
+a = 4
+[[capsule]]
+La = 10
+position = [1.5, 0.0, 0.5]
+[[capsule]]
+La = 10
+position = [-1.5, 0.0, -0.5]
+[run]
+advection_times = 5
+)";
+  const Scene s = parseScene(two, "pair.toml", {"capsule.*.faces=320", "capsule.1.faces=5120"});
+  EXPECT_EQ(s.capsules[0].faces, 320);
+  EXPECT_EQ(s.capsules[1].faces, 5120);  // later overrides win
+  EXPECT_EQ(parseScene(kDuct, "duct.toml", {"capsule.*.La=7"}).capsules[0].softness, 7);
+  expectRefusal(two, {"capsule.*.bogus=1"}, "capsule.0");
+  expectRefusal(two, {"capsule.x.La=1"}, "capsule index");
+}
+
 // A pair's type decided (issue 16): two capsules in a duct, a scatter
 // distance below L/2, and the key only with that rule.
 TEST(Scene, PairDecidedKeys) {
