@@ -60,17 +60,19 @@ def main():
     # validation/capsule_shear/radius/README.md).
     res = {
         "a8": ["numerics.a=8", "numerics.max_mach=0.2", "numerics.hydrodynamic_radius_correction=0.21"],
+        "a6": ["numerics.a=6", "numerics.max_mach=0.2", "numerics.hydrodynamic_radius_correction=0.315"],
         "a8ma0.1": ["numerics.a=8", "numerics.hydrodynamic_radius_correction=0.21"],
         "a12": ["numerics.a=12", "numerics.hydrodynamic_radius_correction=0.136"],
-        "a6": ["numerics.a=6", "numerics.max_mach=0.2", "numerics.hydrodynamic_radius_correction=0.315"],
     }
     faces = {"a8": 1280, "a8ma0.1": 1280, "a12": 5120, "a6": 1280}
     fine = {(la, 3, 0.2, zg) for la in (10, 100) for zg in (-0.5, -0.1, 0.1, 0.5)}
     coarse = {(10, 3, 0.2, -0.3), (100, 3, 0.2, -0.3), (10, 3, 0.2, 0.3), (100, 3, 0.2, 0.3)}
+    # Ordered by resolution, the tier's first: its 20 types are known before
+    # the expensive a = 12 runs start.
     conv = []
-    for st in starts:
-        name, sets = row(*st)
-        for tag, r in res.items():
+    for tag, r in res.items():
+        for st in starts:
+            name, sets = row(*st)
             if tag in ("a12", "a8ma0.1") and st not in fine:
                 continue
             if tag == "a6" and st not in coarse:
