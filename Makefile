@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py
 
-.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability fig6 fig8 fig10 fig12 fig7-convergence
+.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability fig8 fig10 fig12 fig7-convergence
 
 all: build
 
@@ -51,8 +51,8 @@ RES ?= default
 fig%: build
 	$(BUILD)/softpair sweep reproductions/fig$(shell printf %02d '$*')/sweep.toml --tier $(RES) -j $(JOBS)
 
-# Figs. 6 and 8 are drawn from Fig. 7's runs by its sweep's post-processing.
-fig6 fig8: fig7 ; @:
+# Fig. 8 is drawn from Fig. 7's runs by its sweep's post-processing.
+fig8: fig7 ; @:
 # Figs. 10 and 12 are drawn from Fig. 9's runs (set A) by its sweep's post-processing.
 fig10 fig12: fig9 ; @:
 

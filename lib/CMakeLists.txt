@@ -11,6 +11,7 @@ add_library(softpair_lib STATIC
   analysis/duct_pair_summary.cpp
   analysis/fit.cpp
   analysis/migration.cpp
+  analysis/outline.cpp
   analysis/oscillation.cpp
   analysis/pair_dynamics.cpp
   analysis/pair_dynamics_summary.cpp

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/outline.hpp"
+#include "io/hdf5_series.hpp"
 #include "io/json.hpp"
 #include "run/stop_rule.hpp"
 
@@ -99,6 +101,51 @@ DuctPairOutcome pairOutcome(const run::RunRecord& r) {
   const bool whole_length = r.status == "finished" && r.stop_reason.empty();
   o.c = classifyPair(pairSeries(r), runPairCriteria(r), whole_length);
   return o;
+}
+
+std::vector<double> writePairOutlines(const run::RunRecord& r, int snapshots) {
+  checkPairRun(r);
+  if (snapshots < 1) throw std::invalid_argument("outlines: at least one snapshot");
+  const auto file = io::Hdf5File::openReadOnly(r.dir + "/series.h5");
+  const std::size_t lead = leader(r);
+  const auto ml = io::readMeshSeries(file, "capsule" + std::to_string(lead));
+  const auto mg = io::readMeshSeries(file, "capsule" + std::to_string(1 - lead));
+  const std::size_t n = std::min(ml.time.size(), mg.time.size());
+  if (n == 0) throw std::runtime_error(r.dir + ": empty mesh series (run.mesh_every)");
+  const double a = r.scene.a;
+  const double cz = 0.5 * double(r.derived.nodes[2] - 1);
+  const auto centroid = [](const std::vector<std::array<double, 3>>& x) {
+    std::array<double, 3> c{0, 0, 0};
+    for (const auto& p : x)
+      for (int k = 0; k < 3; ++k) c[std::size_t(k)] += p[std::size_t(k)] / double(x.size());
+    return c;
+  };
+  std::ofstream out(r.dir + "/outlines.dat");
+  out << "# " << r.name << ": mid-plane outlines, x/a from the pair's centre of mass (vertex mean), z/a from the duct "
+         "axis; two gnuplot indices per snapshot (2j: leading capsule, 2j + 1: lagging), each segment its own line; type "
+      << [&] {
+           const auto o = pairOutcome(r);
+           return std::string(name(o.c.type)) +
+                  (o.c.stability != PairStability::None ? std::string(", ") + name(o.c.stability) : std::string());
+         }()
+      << "\n";
+  std::vector<double> times;
+  const int m = std::min<int>(snapshots, int(n));
+  for (int j = 0; j < m; ++j) {
+    const std::size_t i = m == 1 ? n - 1 : std::size_t(std::lround(double(j) * double(n - 1) / double(m - 1)));
+    times.push_back(ml.time[i]);
+    const auto c0 = centroid(ml.positions[i]), c1 = centroid(mg.positions[i]);
+    const double xm = 0.5 * (c0[0] + c1[0]), ym = 0.5 * (c0[1] + c1[1]);
+    out << "# t = " << ml.time[i] << " t_ad\n";
+    for (const auto* mesh : {&ml, &mg}) {
+      for (const auto& s : planeSection(mesh->positions[i], mesh->faces, 1, ym))
+        out << (s.a[0] - xm) / a << " " << (s.a[1] - cz) / a << "\n"
+            << (s.b[0] - xm) / a << " " << (s.b[1] - cz) / a << "\n\n";
+      out << "\n";  // with the segment's own blank line: a new index
+    }
+  }
+  if (!out) throw std::runtime_error("cannot write " + r.dir + "/outlines.dat");
+  return times;
 }
 
 DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {

@@ -30,6 +30,14 @@ struct DuctPairSummary {
   PairMapStatements statements;
 };
 
+// Fig. 6: the two capsules' outlines in the mid-plane (y through the
+// capsules' centroid) at `snapshots` times spread evenly over the run's mesh
+// series ([run] mesh_every), x from the pair's centre of mass and z from the
+// duct axis, both in a; writes <run dir>/outlines.dat (two gnuplot indices per
+// snapshot: 2j the leading capsule's segments, 2j + 1 the lagging one's)
+// and returns the snapshot times. Throws when the run has no mesh series.
+std::vector<double> writePairOutlines(const run::RunRecord& r, int snapshots);
+
 // Writes <run dir>/pair.dat for every run; returns the summary.
 DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs);
 

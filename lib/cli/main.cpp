@@ -58,7 +58,7 @@ commands:
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
-  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair|pair-dynamics --out DIR RUN_DIR...
+  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair|pair-dynamics|pair-outlines --out DIR RUN_DIR...
              (pair-dynamics: --vary La|z0|dx0, the parameter the figure varies)
              [--reference CSV --reference-run NAME --reference-strain-max S]
              (duct-migration: --reference-run NAME adds errors against that run)
@@ -304,7 +304,7 @@ int analyse(cli::Args& a) {
   const std::string vary = a.text("vary", "La");
   auto args = a.positionals();
   a.finish();
-  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration, duct-pair or pair-dynamics");
+  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration, duct-pair, pair-dynamics or pair-outlines");
   const std::string kind = args.front();
   args.erase(args.begin());
   if (out.empty()) throw std::invalid_argument("analyse " + kind + " needs --out DIR");
@@ -339,6 +339,18 @@ int analyse(cli::Args& a) {
                 captures, s.statements.undecided, s.statements.map_a, out.c_str());
     return 0;
   }
+  if (kind == "pair-outlines") {
+    std::ostringstream times;
+    for (const auto& r : runs) {
+      const auto t = analysis::writePairOutlines(r, 6);
+      times << "{\"name\": " << io::jsonString(r.name) << ", \"times\": [";
+      for (std::size_t i = 0; i < t.size(); ++i) times << (i ? ", " : "") << io::jsonNumber(t[i]);
+      times << "]}" << (&r == &runs.back() ? "" : ",\n  ");
+    }
+    io::writeTextAtomically(out + "/outlines.json", "{\"snapshots\": [\n  " + times.str() + "]}\n");
+    std::printf("pair-outlines: %zu runs, 6 snapshots each -> <run>/outlines.dat, %s/outlines.json\n", runs.size(), out.c_str());
+    return 0;
+  }
   if (kind == "pair-dynamics") {
     const auto s = analysis::summarisePairDynamics(runs, analysis::parsePairVary(vary));
     io::writeTextAtomically(out + "/summary.json", s.json);
@@ -355,7 +367,7 @@ int analyse(cli::Args& a) {
     std::printf("speed-accuracy: %zu runs -> %s/speed_accuracy.json, speed_accuracy.dat\n", runs.size(), out.c_str());
     return 0;
   }
-  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy, duct-migration, duct-pair or pair-dynamics)");
+  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy, duct-migration, duct-pair, pair-dynamics or pair-outlines)");
 }
 
 }  // namespace

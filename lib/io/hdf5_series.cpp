@@ -257,4 +257,160 @@ std::vector<std::string> seriesNames(const Hdf5File& file) {
   return names;
 }
 
+namespace {
+hid_t extendable(hid_t g, const char* name, hid_t type, int rank, const hsize_t* dims0, const hsize_t* maxd,
+                 const hsize_t* chunk) {
+  hid_t space = H5Screate_simple(rank, dims0, maxd);
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, rank, chunk);
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+    H5Pset_shuffle(dcpl);
+    H5Pset_deflate(dcpl, 4);
+  }
+  hid_t d = H5Dcreate2(g, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  return d;
+}
+}  // namespace
+
+MeshSeriesWriter::MeshSeriesWriter(Hdf5File& file, const std::string& name,
+                                   const std::vector<std::array<int, 3>>& faces, std::size_t vertices)
+    : file_(&file), group_("/meshes/" + name), vertices_(vertices) {
+  hid_t g = groupFor(file.handle(), group_, true);
+  if (H5Lexists(g, "time", H5P_DEFAULT) > 0) {  // resume: append to what is there
+    hid_t d = H5Dopen2(g, "time", H5P_DEFAULT);
+    hid_t sp = H5Dget_space(d);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(sp, &n, nullptr);
+    H5Sclose(sp);
+    H5Dclose(d);
+    rows_ = long(n);
+    H5Gclose(g);
+    return;
+  }
+  const hsize_t fd[2] = {faces.size(), 3};
+  hid_t fsp = H5Screate_simple(2, fd, nullptr);
+  hid_t df = H5Dcreate2(g, "faces", H5T_STD_I32LE, fsp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  std::vector<int> flat;
+  for (const auto& f : faces) flat.insert(flat.end(), f.begin(), f.end());
+  const herr_t st = df < 0 ? -1 : H5Dwrite(df, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data());
+  if (df >= 0) H5Dclose(df);
+  H5Sclose(fsp);
+  const hsize_t z1 = 0, u1 = H5S_UNLIMITED, c1 = 64;
+  hid_t dt = extendable(g, "time", H5T_IEEE_F64LE, 1, &z1, &u1, &c1);
+  const hsize_t z3[3] = {0, vertices, 3}, u3[3] = {H5S_UNLIMITED, vertices, 3}, c3[3] = {1, vertices, 3};
+  hid_t dp = extendable(g, "positions", H5T_IEEE_F32LE, 3, z3, u3, c3);
+  if (dt >= 0) H5Dclose(dt);
+  if (dp >= 0) H5Dclose(dp);
+  H5Gclose(g);
+  if (st < 0 || dt < 0 || dp < 0) fail("cannot create the mesh series " + group_);
+}
+
+MeshSeriesWriter::~MeshSeriesWriter() {
+  try {
+    commit();
+  } catch (const std::exception&) {
+  }
+}
+
+void MeshSeriesWriter::append(double time, const std::vector<std::array<double, 3>>& positions) {
+  if (positions.size() != vertices_) fail("mesh series " + group_ + ": vertex count changed");
+  pending_time_.push_back(time);
+  for (const auto& p : positions)
+    for (double v : p) pending_xyz_.push_back(float(v));
+}
+
+void MeshSeriesWriter::commit() {
+  if (pending_time_.empty()) return;
+  hid_t g = groupFor(file_->handle(), group_, false);
+  const hsize_t count = pending_time_.size(), offset = hsize_t(rows_), n = offset + count;
+  hid_t dt = H5Dopen2(g, "time", H5P_DEFAULT);
+  H5Dset_extent(dt, &n);
+  hid_t fs = H5Dget_space(dt);
+  H5Sselect_hyperslab(fs, H5S_SELECT_SET, &offset, nullptr, &count, nullptr);
+  hid_t ms = H5Screate_simple(1, &count, nullptr);
+  herr_t st = H5Dwrite(dt, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, pending_time_.data());
+  H5Sclose(ms);
+  H5Sclose(fs);
+  H5Dclose(dt);
+  hid_t dp = H5Dopen2(g, "positions", H5P_DEFAULT);
+  const hsize_t n3[3] = {n, vertices_, 3}, off3[3] = {offset, 0, 0}, cnt3[3] = {count, vertices_, 3};
+  H5Dset_extent(dp, n3);
+  fs = H5Dget_space(dp);
+  H5Sselect_hyperslab(fs, H5S_SELECT_SET, off3, nullptr, cnt3, nullptr);
+  ms = H5Screate_simple(3, cnt3, nullptr);
+  if (st >= 0) st = H5Dwrite(dp, H5T_NATIVE_FLOAT, ms, fs, H5P_DEFAULT, pending_xyz_.data());
+  H5Sclose(ms);
+  H5Sclose(fs);
+  H5Dclose(dp);
+  H5Gclose(g);
+  if (st < 0) fail("cannot append to " + group_);
+  rows_ = long(n);
+  pending_time_.clear();
+  pending_xyz_.clear();
+}
+
+void MeshSeriesWriter::truncate(long snapshots) {
+  if (!pending_time_.empty()) fail("mesh series " + group_ + ": truncate with uncommitted snapshots");
+  if (snapshots < 0 || snapshots > rows_) fail("mesh series " + group_ + ": cannot truncate to " + std::to_string(snapshots));
+  hid_t g = groupFor(file_->handle(), group_, false);
+  hid_t dt = H5Dopen2(g, "time", H5P_DEFAULT);
+  const hsize_t n = hsize_t(snapshots);
+  herr_t st = H5Dset_extent(dt, &n);
+  H5Dclose(dt);
+  hid_t dp = H5Dopen2(g, "positions", H5P_DEFAULT);
+  const hsize_t n3[3] = {n, vertices_, 3};
+  if (st >= 0) st = H5Dset_extent(dp, n3);
+  H5Dclose(dp);
+  H5Gclose(g);
+  if (st < 0) fail("cannot truncate " + group_);
+  rows_ = snapshots;
+}
+
+bool hasMeshSeries(const Hdf5File& file, const std::string& name) {
+  return H5Lexists(file.handle(), "/meshes", H5P_DEFAULT) > 0 &&
+         H5Lexists(file.handle(), ("/meshes/" + name).c_str(), H5P_DEFAULT) > 0;
+}
+
+MeshSeries readMeshSeries(const Hdf5File& file, const std::string& name) {
+  if (!hasMeshSeries(file, name)) fail("no mesh series /meshes/" + name + " in " + file.path());
+  const std::string path = "/meshes/" + name;
+  hid_t g = H5Gopen2(file.handle(), path.c_str(), H5P_DEFAULT);
+  MeshSeries m;
+  hid_t d = H5Dopen2(g, "time", H5P_DEFAULT);
+  hid_t sp = H5Dget_space(d);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  m.time.resize(n);
+  if (n) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.time.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+  d = H5Dopen2(g, "faces", H5P_DEFAULT);
+  sp = H5Dget_space(d);
+  hsize_t fd[2] = {0, 0};
+  H5Sget_simple_extent_dims(sp, fd, nullptr);
+  std::vector<int> flat(fd[0] * 3);
+  if (fd[0]) H5Dread(d, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data());
+  for (hsize_t i = 0; i < fd[0]; ++i) m.faces.push_back({flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]});
+  H5Sclose(sp);
+  H5Dclose(d);
+  d = H5Dopen2(g, "positions", H5P_DEFAULT);
+  sp = H5Dget_space(d);
+  hsize_t pd[3] = {0, 0, 0};
+  H5Sget_simple_extent_dims(sp, pd, nullptr);
+  std::vector<float> xyz(pd[0] * pd[1] * 3);
+  if (pd[0]) H5Dread(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data());
+  for (hsize_t s = 0; s < pd[0]; ++s) {
+    std::vector<std::array<double, 3>> v(pd[1]);
+    for (hsize_t i = 0; i < pd[1]; ++i)
+      for (int c = 0; c < 3; ++c) v[i][std::size_t(c)] = xyz[(s * pd[1] + i) * 3 + hsize_t(c)];
+    m.positions.push_back(std::move(v));
+  }
+  H5Sclose(sp);
+  H5Dclose(d);
+  H5Gclose(g);
+  return m;
+}
+
 }  // namespace softpair::io

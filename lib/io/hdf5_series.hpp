@@ -8,6 +8,7 @@
 // per column at SeriesWriter::commit() (a run commits at its checkpoints):
 // between commits the file is not touched, so a crash leaves it as at the
 // last commit + Hdf5File::flush().
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -62,6 +63,40 @@ class SeriesWriter {
   long rows_ = 0;                             // rows in the file
   std::vector<std::vector<double>> pending_;  // rows not yet written
 };
+
+// Capsule surfaces over time for figures drawn from the mesh (Fig. 6: the
+// capsules' outlines): /meshes/<name>/positions, float32 [snapshot][vertex][3]
+// (lattice units), /meshes/<name>/time (scene time), and the triangles once,
+// /meshes/<name>/faces int32 [face][3]. Buffered and committed like a series.
+class MeshSeriesWriter {
+ public:
+  MeshSeriesWriter(Hdf5File& file, const std::string& name, const std::vector<std::array<int, 3>>& faces,
+                   std::size_t vertices);
+  MeshSeriesWriter(MeshSeriesWriter&&) = default;
+  MeshSeriesWriter& operator=(MeshSeriesWriter&&) = default;
+  ~MeshSeriesWriter();
+  void append(double time, const std::vector<std::array<double, 3>>& positions);  // buffered
+  void commit();
+  void truncate(long snapshots);  // resume: drop committed snapshots past `snapshots`
+  long snapshots() const { return rows_ + long(pending_time_.size()); }
+
+ private:
+  Hdf5File* file_;
+  std::string group_;
+  std::size_t vertices_;
+  long rows_ = 0;
+  std::vector<double> pending_time_;
+  std::vector<float> pending_xyz_;
+};
+
+struct MeshSeries {
+  std::vector<double> time;
+  std::vector<std::vector<std::array<double, 3>>> positions;  // per snapshot
+  std::vector<std::array<int, 3>> faces;
+};
+// Throws naming the group when absent.
+MeshSeries readMeshSeries(const Hdf5File& file, const std::string& name);
+bool hasMeshSeries(const Hdf5File& file, const std::string& name);
 
 // All columns of /series/<name>.
 std::map<std::string, std::vector<double>> readSeries(const Hdf5File& file, const std::string& name);

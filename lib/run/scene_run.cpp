@@ -175,6 +175,19 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     }
     csv.back().precision(17);
   }
+  // Capsule surfaces at every mesh_outputs-th output (the first output
+  // included); a resume keeps those up to the checkpoint's last output.
+  std::vector<io::MeshSeriesWriter> meshes;
+  if (d.mesh_outputs > 0)
+    for (std::size_t k = 0; k < flow.capsules().size(); ++k) {
+      std::vector<std::array<int, 3>> faces;
+      for (const auto& f : flow.capsules()[k].restMesh().faces) faces.push_back({int(f[0]), int(f[1]), int(f[2])});
+      meshes.emplace_back(file, "capsule" + std::to_string(k), faces, flow.capsules()[k].numVertices());
+      if (options.resume) {
+        const long rows = long(restored.series_rows.at(k));
+        meshes.back().truncate(rows > 0 ? (rows - 1) / d.mesh_outputs + 1 : 0);
+      }
+    }
   std::unique_ptr<io::SnapshotWriter> snapshots;
   if (d.snapshot_outputs > 0) {
     std::vector<std::vector<membrane::Face>> faces;
@@ -193,6 +206,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   // output (one small write each, so `tail -f` works).
   auto commitSeries = [&] {
     for (auto& w : writers) w.commit();
+    for (auto& m : meshes) m.commit();
     file.flush();
   };
   auto last_checkpoint = Clock::now();
@@ -229,6 +243,11 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
                                        area / cap.restArea(), m.volume / cap.restVolume(), E.elastic, E.bending, tp.D};
       writers[k].append(row);
       last_centroids[k] = {row[2], row[3], row[4]};
+      if (!meshes.empty() && (writers[k].rows() - 1) % d.mesh_outputs == 0) {
+        std::vector<std::array<double, 3>> x;
+        for (const auto& v : cap.positions()) x.push_back({v[0], v[1], v[2]});
+        meshes[k].append(flow.time() / d.time_unit_steps, x);
+      }
       if (!with_csv) continue;
       for (std::size_t i = 0; i < row.size(); ++i) csv[k] << (i ? "," : "") << row[i];
       csv[k] << "\n";

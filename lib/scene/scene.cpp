@@ -247,7 +247,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
 
   const Table& rn = section(t, "run", true);
   const std::string unit = s.kind == Kind::Shear ? "strain" : "advection_times";
-  onlyKeys(rn, "run", {unit, "steps", "output_every", "snapshot_every", "stop_when", "stop_window", "stop_speed",
+  onlyKeys(rn, "run", {unit, "steps", "output_every", "snapshot_every", "mesh_every", "stop_when", "stop_window", "stop_speed",
                        "stop_scatter_distance"});
   const bool by_steps = rn.find("steps") != rn.end();
   if (by_steps && rn.find(unit) != rn.end()) bad("run.steps", "give either run." + unit + " or run.steps, not both");
@@ -259,6 +259,12 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   s.run_length = number(rn, "run", unit, 1, !by_steps, 0, 1e7, true);
   s.output_every = number(rn, "run", "output_every", s.run_length / 100, false, 0, 1e7, true);
   s.snapshot_every = number(rn, "run", "snapshot_every", 0, false, 0, 1e7);
+  s.mesh_every = number(rn, "run", "mesh_every", 0, false, 0, 1e7);
+  if (s.mesh_every > 0) {
+    const double k = s.mesh_every / s.output_every;
+    if (std::fabs(k - std::round(k)) > 1e-9 * k || std::round(k) < 1)
+      bad("run.mesh_every", "must be a whole multiple of run.output_every (" + std::to_string(s.output_every) + ")");
+  }
   const std::string stop = text(rn, "run", "stop_when", "never", {"never", "lateral_equilibrium", "pair_decided"});
   s.stop_when = stop == "lateral_equilibrium" ? StopWhen::LateralEquilibrium
                 : stop == "pair_decided"      ? StopWhen::PairDecided
@@ -348,6 +354,7 @@ Derived derive(const Scene& s) {
   d.total_steps = s.run_steps > 0 ? s.run_steps : std::lround(s.run_length * d.time_unit_steps);
   d.output_steps = std::max(1L, std::lround(s.output_every * d.time_unit_steps));
   if (s.snapshot_every > 0) d.snapshot_outputs = std::max(1L, std::lround(s.snapshot_every / s.output_every));
+  if (s.mesh_every > 0) d.mesh_outputs = std::lround(s.mesh_every / s.output_every);
   // Capsules: moduli, mesh size, clearance from walls and from each other.
   const double R = coupling::supportRadius(s.kernel);
   for (std::size_t k = 0; k < s.capsules.size(); ++k) {

@@ -57,6 +57,7 @@ struct Scene {
   long run_steps = 0;       // [run] steps: the run length in lattice steps instead (0 = not given)
   double output_every = 0.1;  // in the same unit
   double snapshot_every = 0;  // field + mesh snapshots (fields.h5, fields.xmf); 0 = none
+  double mesh_every = 0;      // capsule surfaces only, into series.h5 /meshes (small; Fig. 6's outlines); 0 = none
   StopWhen stop_when = StopWhen::Never;
   double stop_window = 50;    // lateral_equilibrium: settled for this long (scene time unit)
   double stop_speed = 1e-4;   // ... with the lateral speed at most this (a per scene time unit)
@@ -89,6 +90,7 @@ struct Derived {
   double time_unit_steps = 0;  // lattice steps per unit of scene time (1/gamma_dot or t_ad)
   long total_steps = 0, output_steps = 0;
   long snapshot_outputs = 0;  // a snapshot every this many outputs (0 = none)
+  long mesh_outputs = 0;      // the capsule surfaces every this many outputs (0 = none)
   std::vector<double> kappa_s, kappa_b, kappa_v;  // per capsule, lattice units
   std::vector<double> mesh_edge;         // mean edge length per capsule, lattice spacings
   double memory_bytes = 0;

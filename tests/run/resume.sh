@@ -3,7 +3,7 @@
 # SIGKILL and resumed (from the start checkpoint, and with --checkpoint-seconds
 # 0 from a checkpoint at every output), and a run stopped with SIGTERM and
 # resumed, give time series bit-identical to the uninterrupted run; status,
-# timing and commit attributes; --no-csv; a corrupt checkpoint is refused and
+# timing and commit attributes; the mesh series (run.mesh_every) likewise; --no-csv; a corrupt checkpoint is refused and
 # leaves the run directory untouched. usage: resume.sh path/to/softpair
 set -u
 sp="$1"
@@ -27,9 +27,10 @@ faces = 320
 strain = 3.0
 output_every = 0.05
 snapshot_every = 1.0
+mesh_every = 0.25
 TOML
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
-same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && h5diff -q "$1/fields.h5" "$2/fields.h5" && cmp -s "$1/capsule0.csv" "$2/capsule0.csv" && cmp -s "$1/fields.xmf" "$2/fields.xmf"; }
+same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && h5diff -q "$1/series.h5" "$2/series.h5" /meshes && h5diff -q "$1/fields.h5" "$2/fields.h5" && cmp -s "$1/capsule0.csv" "$2/capsule0.csv" && cmp -s "$1/fields.xmf" "$2/fields.xmf"; }
 attr() { h5dump -a "$2" "$1/series.h5" 2>/dev/null | sed -n 's/^ *(0): //p' | tr -d '"'; }
 rows_h5() { h5dump -H -d /series/capsule0/step "$1/series.h5" 2>/dev/null | sed -n 's/.*SIMPLE { ( \([0-9]*\) ).*/\1/p'; }
 wait_rows() { for _ in $(seq 1 600); do [ -f "$1/capsule0.csv" ] && [ "$(wc -l < "$1/capsule0.csv")" -ge "$2" ] && return 0; sleep 0.05; done; return 1; }
@@ -39,6 +40,8 @@ check "uninterrupted run completes" '[ $? -eq 0 ] && [ -f "$work/A/series.h5" ]'
 check "status finished, commit recorded" '[ "$(attr "$work/A" status)" = finished ] && [ -n "$(attr "$work/A" git_commits)" ] && [ "$(attr "$work/A" git_commits)" = "$(attr "$work/A" git_commit)" ]'
 check "output and checkpoint seconds recorded and printed" \
   'awk "BEGIN{exit !($(attr "$work/A" output_seconds) > 0 && $(attr "$work/A" checkpoint_seconds) > 0)}" && tail -1 "$work/A.err" | grep -q "outputs .* s, checkpoints .* s"'
+check "series.h5 holds the capsule surface at every fifth output (mesh_every = 0.25, outputs every 0.05)" \
+  '[ "$(h5dump -H -d /meshes/capsule0/time "$work/A/series.h5" | sed -n "s/.*SIMPLE { ( \([0-9]*\) ).*/\1/p")" = "$(( ($(rows_h5 "$work/A") - 1) / 5 + 1 ))" ]'
 check "series.h5 holds every output row at the end" '[ "$(rows_h5 "$work/A")" = "$(($(wc -l < "$work/A/capsule0.csv") - 2))" ]'
 
 # SIGKILL mid-way, then resume from the last checkpoint.

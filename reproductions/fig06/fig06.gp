@@ -1,0 +1,38 @@
+# Fig. 6 of Owen & Krueger (2022): snapshots of one pair per trajectory type,
+# the capsules' outlines in the mid-plane (leading red, lagging blue), six
+# times from the start to the run's end, top to bottom; x from the pair's
+# centre of mass (so the axial distances between snapshots are not to scale,
+# as in the paper), z from the duct axis, walls at z = +-2.5a. Run in the
+# tier's results directory (the sweep does): reads <run>/outlines.dat
+# (written by `softpair analyse pair-outlines`; its header names the type).
+# Writes fig06.png and fig06.svg.
+if (!exists("res")) res = "default"
+runs = "la100_dx3_lead0.2_lag-0.1 la100_dx3_lead0.2_lag0.1 la100_dx3_lead0.2_lag-0.5 la100_dx3_lead0.2_lag0.5 la10_dx3_lead0.2_lag-0.1 la10_dx3_lead0.2_lag0.3"
+ok(f) = system("test -r '".f."' && echo 1 || echo 0") eq "1"
+type(f) = system("head -1 '".f."' | sed 's/.*; type //; s/ & / and /g'")
+stamp(f, j) = system("grep '^# t = ' '".f."' | sed -n '".(j + 1)."p' | sed 's/# t = //; s/ t_ad//'")
+do for [term in "pngcairo svg"] {
+  ext = term eq "pngcairo" ? "png" : "svg"
+  if (ext eq "png") { set terminal pngcairo size 1500,1100 enhanced font ",9" } else { set terminal svg size 1500,1100 enhanced font "Helvetica,9" }
+  set output "fig06.".ext
+  set multiplot layout 6,6 columnsfirst title "Fig. 6: one pair per trajectory type, outlines in the mid-plane (tier ".res.")"
+  set size ratio -1
+  set xrange [-7:7]
+  set yrange [-2.5:2.5]
+  set xtics 2 format ""
+  set ytics 2.5 format ""
+  do for [k = 1:6] {
+    f = word(runs, k)."/outlines.dat"
+    do for [j = 0:5] {
+      if (j == 0) { set title (ok(f) ? type(f) : word(runs, k)."\n(not run)") noenhanced } else { unset title }
+      if (ok(f)) {
+        set label 1 "t = ".sprintf("%.0f", real(stamp(f, j)))." t_{ad}" at graph 0.02, 0.85 front
+        plot f index 2 * j with lines lw 1.5 lc rgb "#d62728" notitle, f index 2 * j + 1 with lines lw 1.5 lc rgb "#1f77b4" notitle
+      } else {
+        plot NaN notitle
+      }
+      unset label 1
+    }
+  }
+  unset multiplot
+}
