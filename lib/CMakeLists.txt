@@ -12,6 +12,7 @@ add_library(softpair_lib STATIC
   analysis/fit.cpp
   analysis/migration.cpp
   analysis/outline.cpp
+  analysis/pair_claims.cpp
   analysis/oscillation.cpp
   analysis/pair_dynamics.cpp
   analysis/pair_dynamics_summary.cpp

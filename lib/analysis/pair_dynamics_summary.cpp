@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/duct_pair_summary.hpp"
+#include "analysis/pair_claims.hpp"
 #include "io/json.hpp"
 
 namespace softpair::analysis {
@@ -152,6 +153,25 @@ PairDynamicsSummary summarisePairDynamics(const std::vector<run::RunRecord>& run
       << ", \"z0_h\": " << jsonNumber(s.z0_h) << ", \"z_eq_h\": " << jsonNumber(s.z_eq_h)
       << ", \"settled\": " << jsonBool(s.settled) << ", \"t_end\": " << jsonNumber(s.t_end)
       << ", \"t_focus_lateral\": " << triple(s.t_focus) << "}";
+  }
+  o << "],\n \"paper_statements\": [";
+  {
+    std::vector<PairSetRow> rows;
+    for (const auto& p : pairs) {
+      PairSetRow r;
+      r.la = p.o.la, r.dx0_a = p.o.dx0_a, r.z0_lead_h = p.o.z0_lead_h, r.z0_lag_h = p.o.z0_lag_h, r.d = p.d;
+      if (const Single* sg = match(p)) r.has_single = true, r.single_z_eq_h = sg->z_eq_h;
+      rows.push_back(r);
+    }
+    std::vector<SingleRow> srows;
+    for (const auto& sg : singles) srows.push_back({sg.la, sg.z0_h, sg.z_eq_h});
+    const auto claims = vary == PairVary::La ? claimsAgainstLa(rows, srows)
+                        : vary == PairVary::Dx0 ? claimsAgainstDx0(rows)
+                                                : claimsAgainstZ0(rows);
+    for (std::size_t i = 0; i < claims.size(); ++i)
+      o << (i ? ",\n  " : "\n  ") << "{\"claim\": " << jsonString(claims[i].claim) << ", \"paper\": " << jsonString(claims[i].paper)
+        << ", \"ours\": " << jsonString(claims[i].ours) << ", \"agrees\": " << jsonBool(claims[i].agrees)
+        << ", \"evaluated\": " << jsonBool(claims[i].evaluated) << ", \"rule\": " << jsonString(claims[i].rule) << "}";
   }
   o << "],\n \"pairs_total\": " << out.pairs << ", \"singles_total\": " << out.singles << ", \"stable\": " << out.stable
     << ", \"failed\": " << out.failed << "}\n";
