@@ -39,7 +39,7 @@ do for [term in "pngcairo svg"] {
            title "z_0^{lag} = ".word(lags, int(word(ks, i)))."h: ".type(word(files, i))
     } else {
       set label 1 "no runs yet" at graph 0.5, 0.5 center
-      plot NaN notitle
+      plot [0:1][0:1] 2 notitle
       unset label 1
     }
   }

@@ -32,5 +32,5 @@ do for [term in "pngcairo svg"] {
            title "La = ".word(las, int(word(ks, i))), \
          for [i = 1:words(files)] word(files, i) using 1:4 with lines lw 2 dt 2 lc rgb word(cols, int(word(ks, i))) notitle, \
          for [i = 1:words(singles)] word(singles, i) using 1:2 with lines lw 1.5 dt 3 lc rgb word(cols, int(word(sk, i))) notitle
-  } else { set label 1 "no runs yet" at graph 0.5, 0.5 center; plot NaN notitle; unset label 1 }
+  } else { set label 1 "no runs yet" at graph 0.5, 0.5 center; plot [0:1][0:1] 2 notitle; unset label 1 }
 }

@@ -22,5 +22,5 @@ do for [term in "pngcairo svg"] {
   if (words(files) > 0) {
     plot for [i = 1:words(files)] word(files, i) using 1:2 with lines lw 2 lc rgb word(cols, int(word(ks, i))) \
          title "La = ".word(las, int(word(ks, i)))
-  } else { set label 1 "no runs yet" at graph 0.5, 0.5 center; plot NaN notitle; unset label 1 }
+  } else { set label 1 "no runs yet" at graph 0.5, 0.5 center; plot [0:1][0:1] 2 notitle; unset label 1 }
 }

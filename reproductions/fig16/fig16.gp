@@ -21,7 +21,7 @@ do for [term in "pngcairo svg"] {
   ext = term eq "pngcairo" ? "png" : "svg"
   if (ext eq "png") { set terminal pngcairo size 900,560 enhanced font ",11" } else { set terminal svg size 900,560 enhanced font "Helvetica,11" }
   if (words(files) == 0) {
-    set output "fig16a.".ext; set label 1 "no runs yet" at graph 0.5, 0.5 center; plot NaN notitle; unset label 1
+    set output "fig16a.".ext; set label 1 "no runs yet" at graph 0.5, 0.5 center; plot [0:1][0:1] 2 notitle; unset label 1
   } else {
     set output "fig16a.".ext
     set title "Fig. 16(a): lateral positions, La = 90 (tier ".res.")"
