@@ -20,10 +20,7 @@ using io::jsonString;
 namespace {
 
 const std::vector<double>& column(const run::RunRecord& r, std::size_t k, const std::string& name) {
-  if (r.capsules.size() <= k) throw std::runtime_error(r.dir + ": no series for capsule " + std::to_string(k));
-  const auto it = r.capsules[k].find(name);
-  if (it == r.capsules[k].end()) throw std::runtime_error(r.dir + ": capsule series lacks column " + name);
-  return it->second;
+  return run::seriesColumn(r, k, name);
 }
 
 void checkPairRun(const run::RunRecord& r) {

@@ -28,6 +28,17 @@ hid_t groupFor(hid_t file, const std::string& path, bool create) {
   return g;
 }
 
+// The length of a dataset's first dimension.
+hsize_t leadingExtent(hid_t g, const char* name) {
+  hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+  hid_t sp = H5Dget_space(d);
+  hsize_t dims[3] = {0, 0, 0};
+  H5Sget_simple_extent_dims(sp, dims, nullptr);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return dims[0];
+}
+
 }  // namespace
 
 Hdf5File Hdf5File::create(const std::string& path, bool overwrite) {
@@ -126,13 +137,7 @@ SeriesWriter::SeriesWriter(Hdf5File& file, const std::string& name, const std::v
   hid_t g = groupFor(file.handle(), group_, true);
   for (const auto& c : columns_) {
     if (H5Lexists(g, c.c_str(), H5P_DEFAULT) > 0) {  // appending to an existing series (resume)
-      hid_t d = H5Dopen2(g, c.c_str(), H5P_DEFAULT);
-      hid_t sp = H5Dget_space(d);
-      hsize_t n = 0;
-      H5Sget_simple_extent_dims(sp, &n, nullptr);
-      H5Sclose(sp);
-      H5Dclose(d);
-      rows_ = long(n);
+      rows_ = long(leadingExtent(g, c.c_str()));
       continue;
     }
     // Small chunks, byte-shuffled and deflated (lossless): a run of a few
@@ -279,13 +284,7 @@ MeshSeriesWriter::MeshSeriesWriter(Hdf5File& file, const std::string& name,
     : file_(&file), group_("/meshes/" + name), vertices_(vertices) {
   hid_t g = groupFor(file.handle(), group_, true);
   if (H5Lexists(g, "time", H5P_DEFAULT) > 0) {  // resume: append to what is there
-    hid_t d = H5Dopen2(g, "time", H5P_DEFAULT);
-    hid_t sp = H5Dget_space(d);
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(sp, &n, nullptr);
-    H5Sclose(sp);
-    H5Dclose(d);
-    rows_ = long(n);
+    rows_ = long(leadingExtent(g, "time"));
     H5Gclose(g);
     return;
   }

@@ -77,4 +77,11 @@ std::string provenanceJson(const RunRecord& r) {
   return o.str();
 }
 
+const std::vector<double>& seriesColumn(const RunRecord& r, std::size_t k, const std::string& name) {
+  if (k >= r.capsules.size()) throw std::runtime_error(r.dir + ": no series for capsule " + std::to_string(k));
+  const auto it = r.capsules[k].find(name);
+  if (it == r.capsules[k].end()) throw std::runtime_error(r.dir + ": capsule series lacks column " + name);
+  return it->second;
+}
+
 }  // namespace softpair::run

@@ -33,6 +33,10 @@ struct RunRecord {
 // Throws naming the directory and what is missing or unreadable.
 RunRecord loadRunRecord(const std::string& dir);
 
+// Capsule k's column `name`; throws naming the run directory when the
+// capsule or the column is missing.
+const std::vector<double>& seriesColumn(const RunRecord& r, std::size_t k, const std::string& name);
+
 // The run's provenance as JSON members (no braces), for the figures'
 // summaries: a, faces, nodes, tau, collision, precision, mach, steps,
 // threads, wall_seconds, git_commit, build.

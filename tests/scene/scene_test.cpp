@@ -51,6 +51,26 @@ position = [0.0, 0.0, 1.0]
 advection_times = 5
 )";
 
+// Two capsules in the rectangular duct of the pair figures.
+const std::string kPair = R"(
+[scene]
+kind = "duct"
+[flow]
+Re_c = 10
+[box]
+size = [35.0, 10.0, 5.0]
+[numerics]
+a = 4
+[[capsule]]
+La = 10
+position = [1.5, 0.0, 0.5]
+[[capsule]]
+La = 10
+position = [-1.5, 0.0, -0.5]
+[run]
+advection_times = 50
+)";
+
 // Parsing (with overrides) and deriving must fail with a message containing `key`.
 void expectRefusal(const std::string& text, const std::vector<std::string>& sets, const std::string& key) {
   try {
@@ -285,24 +305,7 @@ TEST(Scene, StopWhenKeys) {
 // capsule.*.key sets a key of every capsule (a tier shared by scenes with
 // one and with two capsules).
 TEST(Scene, OverrideOfEveryCapsule) {
-  const std::string two = R"(
-[scene]
-kind = "duct"
-[flow]
-Re_c = 10
-[box]
-size = [35.0, 10.0, 5.0]
-[numerics]
-a = 4
-[[capsule]]
-La = 10
-position = [1.5, 0.0, 0.5]
-[[capsule]]
-La = 10
-position = [-1.5, 0.0, -0.5]
-[run]
-advection_times = 5
-)";
+  const std::string& two = kPair;
   const Scene s = parseScene(two, "pair.toml", {"capsule.*.faces=320", "capsule.1.faces=5120"});
   EXPECT_EQ(s.capsules[0].faces, 320);
   EXPECT_EQ(s.capsules[1].faces, 5120);  // later overrides win
@@ -315,24 +318,7 @@ advection_times = 5
 // distance below L/2, and the key only with that rule.
 TEST(Scene, PairDecidedKeys) {
   const std::vector<std::string> pair = {"run.stop_when=\"pair_decided\""};
-  const std::string two = R"(
-[scene]
-kind = "duct"
-[flow]
-Re_c = 10
-[box]
-size = [35.0, 10.0, 5.0]
-[numerics]
-a = 4
-[[capsule]]
-La = 10
-position = [1.5, 0.0, 0.5]
-[[capsule]]
-La = 10
-position = [-1.5, 0.0, -0.5]
-[run]
-advection_times = 50
-)";
+  const std::string& two = kPair;
   const Scene s = parseScene(two, "pair.toml", {"run.stop_when=\"pair_decided\"", "run.stop_scatter_distance=8.0"});
   EXPECT_EQ(s.stop_when, StopWhen::PairDecided);
   EXPECT_EQ(s.stop_scatter_distance, 8.0);
