@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py
 
-.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability fig8 fig10 fig12 fig17 fig18 fig19 fig7-convergence
+.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
 
 all: build
 
@@ -55,6 +55,8 @@ fig%: build
 fig8: fig7 ; @:
 # Figs. 10 and 12 are drawn from Fig. 9's runs (set A) by its sweep's post-processing.
 fig10 fig12: fig9 ; @:
+# Fig. 15 is drawn from Fig. 14's runs (set C).
+fig15: fig14 ; @:
 # Figs. 17-19 combine the pair-dynamics sets A (fig9), D (fig16) and C (fig14;
 # its table is written once set A has run: reproductions/fig14/README.md).
 fig17 fig18 fig19: fig9 fig16 fig14
