@@ -95,6 +95,7 @@ DuctPairOutcome pairOutcome(const run::RunRecord& r) {
   o.z0_lead_h = cl.position[2] / hOverA(r);
   o.z0_lag_h = cg.position[2] / hOverA(r);
   o.a = r.scene.a;
+  o.mach = r.derived.mach;
   const bool whole_length = r.status == "finished" && r.stop_reason.empty();
   o.c = classifyPair(pairSeries(r), runPairCriteria(r), whole_length);
   return o;
@@ -228,7 +229,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
     o << (i ? ",\n  " : "\n  ") << "{\"La\": " << jsonNumber(c.la) << ", \"dx0_a\": " << jsonNumber(c.dx0_a)
       << ", \"z0_lead_h\": " << jsonNumber(c.z0_lead_h) << ", \"z0_lag_h\": " << jsonNumber(c.z0_lag_h) << ", \"runs\": [";
     for (std::size_t j = 0; j < c.a.size(); ++j)
-      o << (j ? ", " : "") << "{\"a\": " << jsonNumber(c.a[j]) << ", \"name\": " << jsonString(c.names[j])
+      o << (j ? ", " : "") << "{\"a\": " << jsonNumber(c.a[j]) << ", \"mach\": " << jsonNumber(c.mach[j]) << ", \"name\": " << jsonString(c.names[j])
         << ", \"type\": " << jsonString(name(c.type[j])) << ", \"stability\": " << stabilityJson(c.stability[j]) << "}";
     o << "], \"type_kept\": " << jsonBool(c.type_kept) << ", \"stability_kept\": " << jsonBool(c.stability_kept) << "}";
   }

@@ -94,14 +94,16 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
     s.lines.push_back(l);
   }
   for (auto& [k, v] : by_start) {
-    std::map<long long, const DuctPairOutcome*> by_a;
-    for (const auto* o : v) by_a[key(o->a)] = o;
+    // resolution variants: a first, then the Mach number (a lower one is finer in time)
+    std::map<std::pair<long long, long long>, const DuctPairOutcome*> by_a;
+    for (const auto* o : v) by_a[{key(o->a), -key(o->mach)}] = o;
     if (by_a.size() < 2) continue;
     PairConvergence c;
     const DuctPairOutcome* finest = by_a.rbegin()->second;
     c.la = finest->la, c.dx0_a = finest->dx0_a, c.z0_lead_h = finest->z0_lead_h, c.z0_lag_h = finest->z0_lag_h;
     for (const auto& [ka, o] : by_a) {
       c.a.push_back(o->a);
+      c.mach.push_back(o->mach);
       c.names.push_back(o->name);
       c.type.push_back(o->c.type);
       c.stability.push_back(o->c.stability);

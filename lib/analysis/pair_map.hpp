@@ -14,6 +14,7 @@ struct DuctPairOutcome {
   std::string name;
   double la = 0, dx0_a = 0, z0_lead_h = 0, z0_lag_h = 0;  // the start
   double a = 0;                                          // resolution (lattice spacings per radius)
+  double mach = 0;                                       // the run's Mach number (a resolution variant too)
   PairClass c;
 };
 
@@ -51,7 +52,7 @@ struct PairMapLine {
 // The same start at several resolutions: does its type hold at the finest?
 struct PairConvergence {
   double la = 0, dx0_a = 0, z0_lead_h = 0, z0_lag_h = 0;
-  std::vector<double> a;               // ascending
+  std::vector<double> a, mach;         // ascending a; at one a, descending Mach (the finer last)
   std::vector<std::string> names;
   std::vector<PairType> type;
   std::vector<PairStability> stability;

@@ -121,3 +121,17 @@ TEST(PairMap, ComparesTheSameStartAcrossResolutions) {
   // the map statements stay those of a = 6
   EXPECT_EQ(s.la[0].runs, 8);
 }
+
+TEST(PairMap, TheMachNumberIsAResolutionVariantToo) {
+  // the same start at a = 8, Ma 0.144 and Ma 0.1: two variants, the lower Mach the finer
+  auto hi = outcome(10, 3, 0.2, -0.5, PairType::Capture, PairStability::Stable, 8);
+  hi.mach = 0.144;
+  auto lo = outcome(10, 3, 0.2, -0.5, PairType::Scatter, PairStability::None, 8);
+  lo.mach = 0.1;
+  const auto s = summarisePairMap({hi, lo});
+  ASSERT_EQ(s.convergence.size(), 1u);
+  ASSERT_EQ(s.convergence[0].mach.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.convergence[0].mach[0], 0.144);
+  EXPECT_DOUBLE_EQ(s.convergence[0].mach[1], 0.1);
+  EXPECT_FALSE(s.convergence[0].type_kept);
+}
