@@ -96,6 +96,7 @@ DuctPairOutcome pairOutcome(const run::RunRecord& r) {
   o.z0_lag_h = cg.position[2] / hOverA(r);
   o.a = r.scene.a;
   o.mach = r.derived.mach;
+  o.failed = !r.failure.empty();
   const bool whole_length = r.status == "finished" && r.stop_reason.empty();
   o.c = classifyPair(pairSeries(r), runPairCriteria(r), whole_length);
   return o;
@@ -200,7 +201,8 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
     o << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonNumber(c.a) << ", \"La\": " << jsonNumber(c.la)
       << ", \"dx0_a\": " << jsonNumber(c.dx0_a) << ", \"runs\": " << c.runs << ", \"decided\": " << c.decided
       << ", \"captures\": " << c.captures << ", \"capture_fraction\": " << jsonNumber(c.capture_fraction)
-      << ", \"stable\": " << c.stable << ", \"partially_stable\": " << c.partially_stable << ", \"by_type\": {";
+      << ", \"stable\": " << c.stable << ", \"partially_stable\": " << c.partially_stable << ", \"failed\": " << c.failed
+      << ", \"by_type\": {";
     for (int t = 0; t < kPairTypes; ++t)
       o << (t ? ", " : "") << jsonString(name(PairType(t))) << ": " << c.by_type[std::size_t(t)];
     o << "}}";

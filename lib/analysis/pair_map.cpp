@@ -35,6 +35,7 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
     auto& c = cells[{key(o.a), key(o.la), key(o.dx0_a)}];
     c.la = o.la, c.dx0_a = o.dx0_a, c.a = o.a;
     ++c.runs;
+    c.failed += o.failed;
     c.decided += o.c.decided;
     c.captures += cap && o.c.decided;
     c.stable += o.c.stability == PairStability::Stable;

@@ -15,6 +15,7 @@ struct DuctPairOutcome {
   double la = 0, dx0_a = 0, z0_lead_h = 0, z0_lag_h = 0;  // the start
   double a = 0;                                          // resolution (lattice spacings per radius)
   double mach = 0;                                       // the run's Mach number (a resolution variant too)
+  bool failed = false;                                   // a guard stopped the run (its type is then as far as it got)
   PairClass c;
 };
 
@@ -24,7 +25,7 @@ inline int index(PairType t) { return int(t); }
 // One panel of Fig. 7: a Laplace number and a starting distance.
 struct PairMapCell {
   double la = 0, dx0_a = 0, a = 0;
-  int runs = 0, decided = 0, captures = 0, stable = 0, partially_stable = 0;
+  int runs = 0, decided = 0, captures = 0, stable = 0, partially_stable = 0, failed = 0;
   std::array<int, kPairTypes> by_type{};
   double capture_fraction = 0;  // captures / decided
 };

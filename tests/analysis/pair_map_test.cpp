@@ -55,6 +55,7 @@ TEST(PairMap, CountsPanelsAndChecksThePapersTrends) {
   EXPECT_DOUBLE_EQ(s.cells[3].capture_fraction, 0.0);
   EXPECT_EQ(s.cells[0].by_type[std::size_t(index(PairType::PassCapture))], 2);
   EXPECT_EQ(s.cells[0].partially_stable, 1);
+  EXPECT_EQ(s.cells[0].failed, 0);
   EXPECT_TRUE(s.capture_falls_with_la);
   EXPECT_TRUE(s.capture_falls_with_dx0);
   ASSERT_EQ(s.la.size(), 2u);
@@ -120,6 +121,18 @@ TEST(PairMap, ComparesTheSameStartAcrossResolutions) {
   }
   // the map statements stay those of a = 6
   EXPECT_EQ(s.la[0].runs, 8);
+}
+
+TEST(PairMap, FailedRunsAreCountedApart) {
+  auto v = syntheticMap();
+  v[0].failed = true;  // a guard stopped it where it was: undecided
+  v[0].c.type = PairType::Undecided;
+  v[0].c.decided = false;
+  v[0].c.stability = PairStability::None;
+  const auto s = summarisePairMap(v);
+  EXPECT_EQ(s.cells[0].failed, 1);
+  EXPECT_EQ(s.cells[0].decided, 3);
+  EXPECT_EQ(s.undecided, 1);
 }
 
 TEST(PairMap, TheMachNumberIsAResolutionVariantToo) {
