@@ -19,9 +19,6 @@ using io::jsonString;
 
 namespace {
 
-const std::vector<double>& column(const run::RunRecord& r, std::size_t k, const std::string& name) {
-  return run::seriesColumn(r, k, name);
-}
 
 void checkPairRun(const run::RunRecord& r) {
   if (r.scene.kind != scene::Kind::Duct) throw std::runtime_error(r.dir + ": not a duct run");
@@ -42,7 +39,7 @@ std::size_t leader(const run::RunRecord& r) {
 double maxVolumeDrift(const run::RunRecord& r) {
   double m = 0;
   for (std::size_t k = 0; k < r.capsules.size(); ++k)
-    for (double v : column(r, k, "volume_rel")) m = std::max(m, std::fabs(v - 1));
+    for (double v : run::seriesColumn(r, k, "volume_rel")) m = std::max(m, std::fabs(v - 1));
   return m;
 }
 
@@ -63,13 +60,13 @@ PairSeries pairSeries(const run::RunRecord& r) {
   checkPairRun(r);
   const std::size_t lead = leader(r), lag = 1 - lead;
   const double h = hOverA(r);
-  const auto& t0 = column(r, lead, "time");
-  const auto& t1 = column(r, lag, "time");
+  const auto& t0 = run::seriesColumn(r, lead, "time");
+  const auto& t1 = run::seriesColumn(r, lag, "time");
   if (t0.size() != t1.size()) throw std::runtime_error(r.dir + ": the two capsule series differ in length");
-  const auto& xl = column(r, lead, "x");
-  const auto& zl = column(r, lead, "z");
-  const auto& xg = column(r, lag, "x");
-  const auto& zg = column(r, lag, "z");
+  const auto& xl = run::seriesColumn(r, lead, "x");
+  const auto& zl = run::seriesColumn(r, lead, "z");
+  const auto& xg = run::seriesColumn(r, lag, "x");
+  const auto& zg = run::seriesColumn(r, lag, "z");
   PairSeries s;
   for (std::size_t i = 0; i < t0.size(); ++i) {
     if (!s.t.empty() && t0[i] <= s.t.back()) continue;  // a resumed run may repeat its last output
@@ -82,7 +79,9 @@ PairSeries pairSeries(const run::RunRecord& r) {
   return s;
 }
 
-DuctPairOutcome pairOutcome(const run::RunRecord& r) {
+bool ranWholeLength(const run::RunRecord& r) { return r.status == "finished" && r.stop_reason.empty(); }
+
+DuctPairOutcome pairStart(const run::RunRecord& r) {
   checkPairRun(r);
   const std::size_t lead = leader(r), lag = 1 - lead;
   const auto& cl = r.scene.capsules[lead];
@@ -97,10 +96,16 @@ DuctPairOutcome pairOutcome(const run::RunRecord& r) {
   o.a = r.scene.a;
   o.mach = r.derived.mach;
   o.failed = !r.failure.empty();
-  const bool whole_length = r.status == "finished" && r.stop_reason.empty();
-  o.c = classifyPair(pairSeries(r), runPairCriteria(r), whole_length);
   return o;
 }
+
+DuctPairOutcome pairOutcome(const run::RunRecord& r, const PairSeries& s) {
+  DuctPairOutcome o = pairStart(r);
+  o.c = classifyPair(s, runPairCriteria(r), ranWholeLength(r));
+  return o;
+}
+
+DuctPairOutcome pairOutcome(const run::RunRecord& r) { return pairOutcome(r, pairSeries(r)); }
 
 std::vector<double> writePairOutlines(const run::RunRecord& r, int snapshots) {
   checkPairRun(r);
@@ -156,11 +161,11 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
        "t_ad = a / U_max\",\n \"runs\": [";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
-    outcomes.push_back(pairOutcome(r));
+    const PairSeries s = pairSeries(r);
+    outcomes.push_back(pairOutcome(r, s));
     const auto& p = outcomes.back();
     const auto& c = p.c;
     const PairCriteria crit = runPairCriteria(r);
-    const PairSeries s = pairSeries(r);
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", \"La\": " << jsonNumber(p.la)
       << ", \"dx0_a\": " << jsonNumber(p.dx0_a) << ", \"z0_lead_h\": " << jsonNumber(p.z0_lead_h)
       << ", \"z0_lag_h\": " << jsonNumber(p.z0_lag_h) << ", " << run::provenanceJson(r)

@@ -19,9 +19,18 @@ PairSeries pairSeries(const run::RunRecord& r);
 // The classifier's criteria the run used (its [run] stop_* keys and box).
 PairCriteria runPairCriteria(const run::RunRecord& r);
 
+// Whether the run went its whole length (finished, not stopped by its rule
+// nor by a guard): classifyPair's `at_end`.
+bool ranWholeLength(const run::RunRecord& r);
+
+// The run's start (La, dx0, z0 from its scene), resolution and whether a
+// guard stopped it; its classification `c` left empty.
+DuctPairOutcome pairStart(const run::RunRecord& r);
+
 // The run classified: at its end when it ran its whole length, else as far
-// as it got (a run its stop rule ended is decided there). The start (La,
-// dx0, z0) comes from the run's scene.
+// as it got (a run its stop rule ended is decided there). `s` is the run's
+// pairSeries.
+DuctPairOutcome pairOutcome(const run::RunRecord& r, const PairSeries& s);
 DuctPairOutcome pairOutcome(const run::RunRecord& r);
 
 struct DuctPairSummary {

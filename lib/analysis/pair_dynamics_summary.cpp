@@ -77,9 +77,9 @@ PairDynamicsSummary summarisePairDynamics(const std::vector<run::RunRecord>& run
       singles.push_back(single(r, opt));
       continue;
     }
-    Pair p{&r, pairOutcome(r), {}};
-    const bool whole_length = r.status == "finished" && r.stop_reason.empty();
-    p.d = pairDynamics(pairSeries(r), runPairCriteria(r), whole_length, opt);
+    Pair p{&r, pairStart(r), {}};
+    p.d = pairDynamics(pairSeries(r), runPairCriteria(r), ranWholeLength(r), opt);
+    p.o.c = p.d.c;  // classified once, by pairDynamics
     pairs.push_back(p);
   }
   out.pairs = int(pairs.size());
