@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
-DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py
+DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py munge slurmctld slurmd slurm-client
 
 .PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
 
@@ -47,9 +47,24 @@ demo: build
 # Paper figures, one folder each under reproductions/ (README there): one
 # mechanism for all, `softpair sweep` on the figure's sweep.toml.
 #   make fig2 [RES=quick|default|fine|paper] [JOBS=2]   runs what is missing, then plots
+#   [OUT=DIR] results elsewhere than data/results/figNN/RES; [ONLY=NAME,...] some rows
+# On a Slurm cluster (reproductions/README.md, "On a cluster"):
+#   make fig7 SCHEDULER=slurm [RES=paper] [SLURM_TIME=24:00:00] [SLURM_PARTITION=P]
+#        [THREADS=8] [SLURM_SIGNAL=300] [SLURM_MAX_PARALLEL=N] [SLURM_ARGS='--account=x ...']
+# submits the missing runs as one job array and returns; `make fig7` afterwards post-processes.
 RES ?= default
+SCHEDULER ?= local
+THREADS ?= 1
+SWEEP_ARGS = --tier $(RES) -j $(JOBS) $(if $(OUT),--out $(OUT)) $(if $(ONLY),--only $(ONLY))
+ifeq ($(SCHEDULER),slurm)
+SWEEP_ARGS += --submit slurm --threads $(THREADS) $(if $(SLURM_TIME),--slurm-time $(SLURM_TIME)) \
+  $(if $(SLURM_PARTITION),--slurm-partition $(SLURM_PARTITION)) $(if $(SLURM_SIGNAL),--slurm-signal $(SLURM_SIGNAL)) \
+  $(if $(SLURM_MAX_PARALLEL),--slurm-max-parallel $(SLURM_MAX_PARALLEL)) $(foreach a,$(SLURM_ARGS),--slurm-arg $(a))
+else ifneq ($(SCHEDULER),local)
+$(error SCHEDULER=$(SCHEDULER): give local (the default) or slurm)
+endif
 fig%: build
-	$(BUILD)/softpair sweep reproductions/fig$(shell printf %02d '$*')/sweep.toml --tier $(RES) -j $(JOBS)
+	$(BUILD)/softpair sweep reproductions/fig$(shell printf %02d '$*')/sweep.toml $(SWEEP_ARGS)
 
 # Fig. 8 is drawn from Fig. 7's runs by its sweep's post-processing.
 fig8: fig7 ; @:
@@ -60,7 +75,7 @@ fig15: fig14 ; @:
 # Figs. 17-19 combine the pair-dynamics sets A (fig9), D (fig16) and C (fig14;
 # its table is written once set A has run: reproductions/fig14/README.md).
 fig17 fig18 fig19: fig9 fig16 fig14
-	mkdir -p data/results/$@/$(RES) && cd data/results/$@/$(RES) && gnuplot -e "res='$(RES)'" ../../../../reproductions/$@/$@.gp
+	$(if $(filter slurm,$(SCHEDULER)),@echo "$@: plotted once the submitted runs have ended (make $@)",mkdir -p data/results/$@/$(RES) && cd data/results/$@/$(RES) && gnuplot -e "res='$(RES)'" ../../../../reproductions/$@/$@.gp)
 
 # The convergence check that chooses Fig. 7's tier (reproductions/fig07/README.md).
 fig7-convergence: build

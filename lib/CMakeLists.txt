@@ -31,6 +31,7 @@ add_library(softpair_lib STATIC
   run/run_record.cpp
   run/scene_run.cpp
   run/stop_rule.cpp
+  run/slurm.cpp
   run/sweep.cpp
   run/version.cpp
   scene/duct_flow.cpp

@@ -28,6 +28,7 @@ softpair_test(io_hdf5_series_test io/hdf5_series_test.cpp)
 softpair_test(scene_scene_test scene/scene_test.cpp)
 softpair_test(run_capsule_flow_test run/capsule_flow_test.cpp)
 softpair_test(run_sweep_test run/sweep_test.cpp)
+softpair_test(run_slurm_test run/slurm_test.cpp)
 add_subdirectory(membrane)
 
 # The quick validation ladder runs with the unit tests (make test); each rung
@@ -54,6 +55,10 @@ add_test(NAME scene_shipped_scenes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/shi
 # and SIGKILL (bit-identical), failures kept, status file, bad sweep files.
 add_test(NAME run_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/sweep.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_sweep PROPERTIES TIMEOUT 300)
+# Two runs through a real one-node Slurm cluster: job array, requeue at the
+# time limit, bit-identical to a local sweep (issue 18; root, Debian's Slurm).
+add_test(NAME run_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/slurm.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(run_slurm PROPERTIES TIMEOUT 1200)
 # The committed Fig. 2 results re-plot through the sweep without running anything.
 add_test(NAME run_fig07_tables COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/fig07_tables.sh $<TARGET_FILE:softpair> ${CMAKE_SOURCE_DIR})
 add_test(NAME run_fig02_reuse COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/fig02_reuse.sh $<TARGET_FILE:softpair> ${CMAKE_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,10 @@ commands:
              [--checkpoint-seconds S] [--list] [--no-post] [--only P,...] (reproductions/README.md):
              reuses finished runs, resumes interrupted ones, starts missing ones,
              then post-processes; exit 3 if runs failed, 4 if interrupted
+             on a Slurm cluster: --submit slurm [--slurm-time T] [--slurm-partition P]
+             [--threads N] [--slurm-signal S] [--slurm-max-parallel N] [--slurm-arg --opt=v ...]
+             submits the runs to start or resume as one job array and exits
+             (each task runs: sweep SWEEP.toml --task NAME; requeued at the time limit)
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
@@ -253,12 +258,33 @@ int sweepCommand(cli::Args& a) {
       opt.only.push_back(p);
     }
   }
+  opt.task = a.text("task", "");
+  opt.submit = a.text("submit", "");
+  bool slurm_given = false;  // a scheduler's settings without --submit are a mistake, not ignored
+  if (auto v = a.value("slurm-time")) opt.slurm.time = *v, slurm_given = true;
+  if (auto v = a.value("slurm-partition")) opt.slurm.partition = *v, slurm_given = true;
+  const auto integer = [&](const char* name, int& to) {
+    const long unset = std::numeric_limits<long>::min(), v = a.integer(name, unset);
+    if (v == unset) return;
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      throw std::invalid_argument(std::string("option --") + name + ": out of range");
+    to = int(v), slurm_given = true;
+  };
+  integer("threads", opt.slurm.threads);
+  integer("slurm-signal", opt.slurm.signal_seconds);
+  integer("slurm-max-parallel", opt.slurm.max_parallel);
+  if (auto v = a.value("slurm-arg")) {
+    opt.slurm.extra.push_back(*v), slurm_given = true;
+    while (auto w = a.value("slurm-arg")) opt.slurm.extra.push_back(*w);
+  }
   const auto files = a.positionals();
   a.finish();
+  if (opt.submit.empty() && slurm_given) throw std::invalid_argument("sweep: the --slurm-* and --threads options need --submit slurm");
   if (files.size() != 1) throw std::invalid_argument("sweep needs exactly one sweep file (e.g. reproductions/fig02/sweep.toml)");
-  const auto spec = run::loadSweep(files[0]);
+  // Handlers first: a scheduler's warning may come while the table loads.
   std::signal(SIGINT, onSweepStopSignal);
   std::signal(SIGTERM, onSweepStopSignal);
+  const auto spec = run::loadSweep(files[0]);
   return run::runSweep(spec, opt);
 }
 

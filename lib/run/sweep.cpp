@@ -15,6 +15,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -317,6 +318,7 @@ struct Entry {
   double wall_seconds = 0;
   std::vector<std::string> commits;
   pid_t pid = -1;
+  int lock = -1;                       // the run's lock while it runs here
   std::chrono::steady_clock::time_point started;
 };
 
@@ -383,6 +385,37 @@ void moveAside(const std::string& out, Entry& e, const std::string& why) {
   e.state = "missing";
 }
 
+// A run's lock, outside its directory (moving a stale directory aside keeps
+// it): -1 when another sweep or task holds it. flock works across the nodes of
+// a cluster on NFS (Linux emulates it with POSIX locks there).
+int lockRun(const std::string& out, const std::string& name) {
+  const fs::path dir = fs::path(out) / ".locks";
+  fs::create_directories(dir);
+  const int fd = ::open((dir / (name + ".lock")).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot open " + (dir / (name + ".lock")).string() + ": " + std::strerror(errno));
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// A lock that a --list only looks at: no folder is created.
+bool lockedElsewhere(const std::string& out, const std::string& name) {
+  const fs::path file = fs::path(out) / ".locks" / (name + ".lock");
+  if (!fs::exists(file)) return false;
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = flock(fd, LOCK_SH | LOCK_NB) != 0;
+  ::close(fd);
+  return held;
+}
+
+void unlock(int& fd) {
+  if (fd >= 0) ::close(fd);
+  fd = -1;
+}
+
 // No times of day and no absolute paths: a sweep that changes nothing rewrites the same file.
 std::string statusJson(const SweepSpec& spec, const std::string& out, const std::string& tier, const std::vector<Entry>& runs) {
   std::map<std::string, int> counts;
@@ -429,10 +462,19 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   }
   out = fs::absolute(out).lexically_normal().string();
   if (opt.jobs < 1) throw std::invalid_argument("sweep: -j must be >= 1");
+  const bool task = !opt.task.empty();
+  if (task && (opt.list || !opt.submit.empty() || !opt.only.empty()))
+    throw std::invalid_argument("sweep: --task runs one row; it takes no --list, --submit or --only");
+  if (task && std::none_of(spec.rows.begin(), spec.rows.end(), [&](const SweepRow& r) { return r.name == opt.task; }))
+    throw std::invalid_argument("sweep " + spec.path + ": --task '" + opt.task + "': no such run in the table");
+  if (!opt.submit.empty() && opt.submit != "slurm")
+    throw std::invalid_argument("sweep: --submit '" + opt.submit + "': the scheduler known is slurm");
+  if (!opt.submit.empty()) checkSlurmOptions(opt.slurm);
 
   // Every row's scene must parse and pass the checks before anything runs.
   std::vector<Entry> runs;
   for (const auto& row : spec.rows) {
+    if (task && row.name != opt.task) continue;
     Entry e;
     e.row.name = row.name;
     e.row.scene_path = row.scene_path;
@@ -450,15 +492,21 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
 
   // One sweep per output folder: a second one would start the same runs
   // twice. The lock lasts as long as this process (closed at exit).
-  if (!opt.list) {
+  if (!opt.list && !task) {
     fs::create_directories(out);
     const int lock = ::open((fs::path(out) / ".sweep.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock < 0 || flock(lock, LOCK_EX | LOCK_NB) != 0)
       throw std::invalid_argument("sweep: another sweep is running in " + out);
   }
 
-  // What each run directory holds, and what to do with it.
+  // What each run directory holds, and what to do with it. A run locked
+  // elsewhere is being run (or planned) by another sweep or task: not touched.
   for (auto& e : runs) {
+    int planning_lock = -1;
+    if (opt.list ? lockedElsewhere(out, e.row.name) : (planning_lock = lockRun(out, e.row.name)) < 0) {
+      e.state = "running elsewhere";
+      continue;
+    }
     if (!fs::exists(e.dir)) {
       e.state = "missing";
     } else {
@@ -487,6 +535,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     else if (e.state == "interrupted") e.action = "resume";
     else if (e.state == "missing") e.action = "start";
     if (e.state == "finished" && !opt.list) fs::remove(checkpointPath(e.dir));  // kept by a run finished elsewhere
+    unlock(planning_lock);
   }
   if (opt.list) {
     for (const auto& e : runs) {
@@ -499,11 +548,46 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
 
   fs::create_directories(out);
   const std::string status_path = (fs::path(out) / "sweep_status.json").string();
-  const auto writeStatus = [&] { io::writeTextAtomically(status_path, statusJson(spec, out, tier, runs)); };
+  const auto writeStatus = [&] {
+    if (!task) io::writeTextAtomically(status_path, statusJson(spec, out, tier, runs));
+  };
+
+  if (!opt.submit.empty()) {
+    SlurmArray job;
+    job.job_name = "softpair-" + fs::path(spec.dir).filename().string() + "-" + tier;
+    job.executable = fs::canonical(opt.executable).string();
+    job.sweep_path = spec.path;
+    job.tier = tier;
+    job.out = out;
+    job.checkpoint_seconds = opt.checkpoint_seconds;
+    int elsewhere = 0;
+    for (const auto& e : runs) {
+      if (e.action == "start" || e.action == "resume") job.names.push_back(e.row.name);
+      elsewhere += e.state == "running elsewhere";
+    }
+    writeStatus();
+    if (job.names.empty()) {
+      std::fprintf(stderr, "sweep: nothing to submit (%zu runs: every selected run has ended%s)\n", runs.size(),
+                   elsewhere ? ", or runs elsewhere" : "");
+      return 0;
+    }
+    char stamp[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%S", std::gmtime(&now));
+    const std::string script_path = (fs::path(out) / "slurm" / (std::string("array-") + stamp + ".sh")).string();
+    const std::string id = submitSlurmArray(script_path, slurmArrayScript(job, opt.slurm), opt.slurm);
+    std::fprintf(stderr,
+                 "sweep: submitted %zu runs as Slurm job array %s (%s; logs %s/slurm/%s_<task>.log)%s\n"
+                 "sweep: when it has ended, the same command without SCHEDULER=slurm (or --submit) post-processes\n",
+                 job.names.size(), id.c_str(), script_path.c_str(), out.c_str(), id.c_str(),
+                 elsewhere ? (", " + std::to_string(elsewhere) + " running elsewhere left out").c_str() : "");
+    std::printf("%s\n", id.c_str());
+    return 0;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> walls_here;  // wall times of runs finished by this sweep
   const auto report = [&] {
-    int done = 0, failed = 0, running = 0, pending = 0, other = 0, unselected = 0;
+    int done = 0, failed = 0, running = 0, pending = 0, other = 0, unselected = 0, elsewhere = 0;
     double recorded = 0;
     int n_recorded = 0;
     for (const auto& e : runs) {
@@ -512,6 +596,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
         if (e.wall_seconds > 0) recorded += e.wall_seconds, ++n_recorded;
       } else if (e.state == "failed") ++failed;
       else if (e.state == "running") ++running;
+      else if (e.state == "running elsewhere") ++elsewhere;
       else if (e.action == "start" || e.action == "resume") ++pending;
       else if (!opt.only.empty()) ++unselected;
       else ++other;
@@ -534,6 +619,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     std::fprintf(stderr, "sweep %s/%s: %d done, %d failed, %d running, %d pending of %zu%s; %s elapsed, about %s left\n",
                  fs::path(spec.dir).filename().c_str(), tier.c_str(), done, failed, running, pending, runs.size(),
                  (std::string(other ? ", " + std::to_string(other) + " stopped" : "") +
+                  (elsewhere ? ", " + std::to_string(elsewhere) + " running elsewhere" : "") +
                   (unselected ? ", " + std::to_string(unselected) + " not selected (--only)" : "")).c_str(),
                  minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str(), eta.c_str());
   };
@@ -553,6 +639,26 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     while (!g_sweep_stop && running < opt.jobs && next < runs.size()) {
       auto& e = runs[next++];
       if (e.action != "start" && e.action != "resume") continue;
+      // Locked again to run it; another sweep or task may have run it since it was planned.
+      if ((e.lock = lockRun(out, e.row.name)) < 0) {
+        e.state = "running elsewhere";
+        e.action.clear();
+        std::fprintf(stderr, "sweep: %s is running elsewhere (locked); left alone\n", e.row.name.c_str());
+        continue;
+      }
+      if (fs::exists(e.dir + "/series.h5")) {
+        try {
+          readBack(e);
+        } catch (const std::exception&) {
+        }
+        if (e.state == "finished" || e.state == "failed") {
+          std::fprintf(stderr, "sweep: %s has %s elsewhere\n", e.row.name.c_str(), e.state.c_str());
+          e.action = e.state == "finished" ? "reused" : "";
+          unlock(e.lock);
+          continue;
+        }
+        if (e.state == "interrupted" && fs::exists(checkpointPath(e.dir))) e.action = "resume";
+      }
       std::vector<std::string> argv = {opt.executable, "run"};
       if (e.action == "resume") argv.insert(argv.end(), {"--resume", e.dir});
       else {
@@ -587,6 +693,7 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     if (it == runs.end()) continue;
     --running;
     Entry& e = *it;
+    unlock(e.lock);
     const int rc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
     try {
       readBack(e);
@@ -619,6 +726,12 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   if (g_sweep_stop) {
     std::fprintf(stderr, "sweep: interrupted; run the same command again to go on\n");
     return 4;
+  }
+  if (task) {  // one row: its own exit status, no post-processing
+    const Entry& e = runs.front();
+    if (e.state == "finished" || e.state == "running elsewhere") return 0;
+    if (e.state == "failed") return 3;
+    return crashed ? 1 : 4;
   }
   if (!all_finished) {
     const bool failed = std::any_of(runs.begin(), runs.end(), [](const Entry& e) { return e.state == "failed"; });

@@ -13,10 +13,15 @@
 // is moved aside to OUT/.stale/<name> and started again, so changing a tier or
 // a row re-runs exactly the runs it changes. Runs are child processes of the
 // same executable, `jobs` at a time (one OpenMP thread each when jobs > 1).
+// Each run is locked (OUT/.locks/NAME.lock) while it is planned and while it
+// runs, so a sweep, a scheduler's tasks (--task) and a second sweep never run
+// or move the same run twice: a run locked elsewhere is left alone.
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "run/slurm.hpp"
 
 namespace softpair::run {
 
@@ -61,10 +66,18 @@ struct SweepOptions {
   // these shell patterns (fnmatch); the others are read, not run.
   std::vector<std::string> only;
   bool post = true;                // run the analysis and the plot when every run is finished
+  // --task NAME: run exactly this row, as one task of a scheduler's job
+  // array: no folder lock, no sweep_status.json, no post-processing.
+  std::string task;
+  // --submit slurm: plan as usual, then submit the runs to start or resume as
+  // one Slurm job array (run/slurm.hpp) instead of running them here.
+  std::string submit;
+  SlurmOptions slurm;
   std::string executable = "/proc/self/exe";
 };
 
-// Exit status: 0 every run finished (and post-processing done); 2 bad input;
+// Exit status: 0 every run finished (and post-processing done), or the
+// submission made, or the task's run is running elsewhere; 2 bad input;
 // 3 some runs failed (post-processing skipped); 4 interrupted (SIGINT/SIGTERM:
 // forwarded to the runs, which checkpoint); 1 a run crashed or the
 // post-processing failed. Progress goes to stderr; OUT/sweep_status.json holds

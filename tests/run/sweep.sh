@@ -137,6 +137,25 @@ check "--only: the selected rows run, the others are left missing, exit 0, no po
 msg=$("$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/only" --only 'r1,' 2>&1); rc=$?
 check "--only with an empty pattern: exit 2, named" '[ $rc -eq 2 ] && grep -q -- "--only: an empty pattern" <<<"$msg"'
 
+# A run locked by someone else (a scheduler's task, another sweep) is left
+# alone, and --task runs exactly one row, with its own exit status.
+mkdir -p "$work/lock/.locks"
+flock -o "$work/lock/.locks/r2.lock" sleep 60 & holder=$!  # -o: only flock holds the lock
+sleep 0.3
+"$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/lock" > "$work/log_lock" 2>&1; rc=$?
+kill $holder 2> /dev/null; wait $holder 2> /dev/null
+check "a run locked elsewhere is left alone; the others run; no post-processing" \
+  '[ $rc -ne 0 ] && [ "$(state "$work/lock")" = "r1=finished r2=running elsewhere r3=finished" ] && [ ! -e "$work/lock/r2" ] && grep -q "1 running elsewhere" "$work/log_lock" && [ ! -e "$work/lock/plotted.txt" ]'
+"$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/lock" --task r2 > "$work/log_task" 2>&1; rc=$?
+check "--task NAME runs that row only, no status file rewrite, no post-processing" \
+  '[ $rc -eq 0 ] && [ "$(attr "$work/lock/r2" status)" = finished ] && [ "$(state "$work/lock")" = "r1=finished r2=running elsewhere r3=finished" ] && grep -q "starting r2" "$work/log_task" && ! grep -q "starting r[13]" "$work/log_task" && [ ! -e "$work/lock/plotted.txt" ]'
+msg=$("$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/lock" --task nope 2>&1); rc=$?
+check "--task with an unknown row: exit 2, named" '[ $rc -eq 2 ] && grep -q "task .nope.: no such run" <<<"$msg"'
+msg=$("$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/lock" --slurm-time 10 2>&1); rc=$?
+check "Slurm settings without --submit slurm: exit 2, named" '[ $rc -eq 2 ] && grep -q "need --submit slurm" <<<"$msg"'
+msg=$("$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/lock" --submit slurm --slurm-time 5 --slurm-signal 300 2>&1); rc=$?
+check "a warning longer than the time limit: exit 2, named" '[ $rc -eq 2 ] && grep -q "shorter than the time limit" <<<"$msg"'
+
 # Generated table: cartesian product, first axis outermost, with an exclusion.
 cat > "$work/fig/product.toml" <<'TOML'
 scene = "scene.toml"
