@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py munge slurmctld slurmd slurm-client
 
-.PHONY: all deps build test validate demo bench clean fig2-speed fig4-stability fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
+.PHONY: all deps build test validate demo bench clean paper fig2-speed fig4-stability fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
 
 all: build
 
@@ -88,6 +88,11 @@ fig4-stability: build
 # The speed-accuracy study of the Fig. 2 scene (timed runs, one at a time, all threads).
 fig2-speed: build
 	$(BUILD)/softpair sweep reproductions/fig02/speed.toml -j 1
+
+# The reproduction report, paper/README.md, from the committed summaries
+# (paper/report.toml, paper/report.md.in); seconds; fails on a missing summary.
+paper:
+	/usr/bin/python3 paper/make_report.py
 
 bench: build
 	$(BUILD)/softpair bench --size 128 --precision fp64 --threads 2 --json

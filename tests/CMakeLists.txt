@@ -57,6 +57,8 @@ add_test(NAME run_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/sweep.sh $<TARGE
 set_tests_properties(run_sweep PROPERTIES TIMEOUT 300)
 # Two runs through a real one-node Slurm cluster: job array, requeue at the
 # time limit, bit-identical to a local sweep (issue 18; root, Debian's Slurm).
+# The report: claims table from summaries, failures named, committed report current (issue 18).
+add_test(NAME paper_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper/report.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME run_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/slurm.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(run_slurm PROPERTIES TIMEOUT 1200)
 # The committed Fig. 2 results re-plot through the sweep without running anything.

@@ -27,6 +27,8 @@ void PairCriteria::validate() const {
   need(settle_window > 0 && std::isfinite(settle_window), "settle_window", "must be > 0 advection times");
   need(settle_speed_a > 0 && std::isfinite(settle_speed_a), "settle_speed_a", "must be > 0");
   need(h_over_a > 0 && std::isfinite(h_over_a), "h_over_a", "must be > 0");
+  need(interaction_range_h > 0 && interaction_range_h * h_over_a < scatter_distance_a, "interaction_range_h",
+       "must be > 0 and below the scatter distance");
 }
 
 const char* name(PairType t) {
@@ -138,6 +140,8 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
     return r;
   }
   const PairType capture = passed ? PairType::PassCapture : swapped ? PairType::SwapCapture : PairType::Capture;
+  const PairType scatter = passed ? PairType::PassScatter : swapped ? PairType::SwapScatter : PairType::Scatter;
+  const double range_a = c.interaction_range_h * c.h_over_a;
 
   // Settled: the earliest output from which every step's change of dx,
   // z_lead and z_lag stays within settle_speed, for a whole window.
@@ -156,14 +160,20 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
     double sdx = 0, sl = 0, sg = 0;
     for (std::size_t i = from; i <= end; ++i) sdx += dx[i], sl += s.z_lead_h[i], sg += s.z_lag_h[i];
     const double m = double(end - from + 1);
-    r.type = capture;
-    r.stability = PairStability::Stable;
     r.decided = true;
     r.t_settled = s.t[from];
     r.t_decided = s.t[std::min(done, n - 1)];
     r.dx_eq_a = sdx / m;
     r.z_lead_eq_h = sl / m;
     r.z_lag_eq_h = sg / m;
+    if (std::fabs(r.dx_eq_a) >= range_a) {
+      r.type = scatter;
+      r.frozen_apart = true;
+      r.reason = fmt("settled apart from t = %.6g at dx = %.4g a, beyond the interaction range", r.t_settled, r.dx_eq_a);
+      return r;
+    }
+    r.type = capture;
+    r.stability = PairStability::Stable;
     r.reason = fmt("settled from t = %.6g at dx = %.4g a", r.t_settled, r.dx_eq_a);
     return r;
   }
@@ -184,10 +194,17 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
     r.reason = fmt("still separating at the end (%.3g a per t_ad, at %.4g a)", r.tail_dx_slope, r.tail_dx_max_a);
     return r;
   }
-  r.type = capture;
-  r.stability = PairStability::PartiallyStable;
   r.decided = true;
   r.t_decided = s.t.back();
+  if (r.tail_dx_min_a >= range_a) {
+    r.type = scatter;
+    r.frozen_apart = true;
+    r.reason = fmt("bounded beyond the interaction range at the end: |dx| in [%.4g, %.4g] a over the last window",
+                   r.tail_dx_min_a, r.tail_dx_max_a);
+    return r;
+  }
+  r.type = capture;
+  r.stability = PairStability::PartiallyStable;
   r.reason = fmt("bounded, not settled at the end: |dx| in [%.4g, %.4g] a over the last window", r.tail_dx_min_a,
                  r.tail_dx_max_a);
   return r;

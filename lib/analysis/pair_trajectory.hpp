@@ -37,6 +37,14 @@ struct PairCriteria {
   double settle_window = 100;
   double settle_speed_a = 1e-3;
   double h_over_a = 0;            // h / a (required): lateral speeds in the same units as axial ones (paper Fig. 12c)
+  // Interaction range (units of h): a pair that settles, or ends bounded,
+  // farther apart than this is scattered, frozen apart, not captured. Two
+  // soft capsules both on the centreline move at one speed and stop
+  // separating wherever they are; 2h is the duct's height, over which the
+  // disturbance of a particle in a channel decays to a few per cent
+  // (exp(-pi x / 2h) in Stokes flow between plates). Captured pairs end at
+  // 2.5-3.5a = 1-1.4h (paper Fig. 8).
+  double interaction_range_h = 2;
   void validate() const;          // throws std::invalid_argument naming the field
 };
 
@@ -60,6 +68,9 @@ struct PairClass {
   // soft capsules end) is a capture by the distance rule but never interacted closely.
   double dx_min_a = 0, dx_max_a = 0;
   bool approached = false;
+  // Scattered by the interaction range: settled (or bounded at the end)
+  // beyond it, not by reaching the scatter distance.
+  bool frozen_apart = false;
   // Stable pairs: means over the settled window.
   double t_settled = -1, dx_eq_a = 0, z_lead_eq_h = 0, z_lag_eq_h = 0;
   // The nearest-image distance |dx| over the last settle_window of the
@@ -74,7 +85,8 @@ struct PairClass {
 // an undecided answer means "not yet": scatter is decided when the distance
 // reaches scatter_distance_a, a capture when it has settled. With at_end =
 // true (the run reached its maximum length) a pair still within reach is a
-// capture, partially stable unless settled; its type stays Undecided only
+// capture, partially stable unless settled (a pair settled or bounded beyond
+// the interaction range is a scatter, frozen_apart); its type stays Undecided only
 // when the axial distance is still growing to a new maximum over the last
 // window (it may yet scatter), or the series is shorter than one window.
 // Throws std::invalid_argument on series of unequal length, fewer than 2

@@ -60,6 +60,7 @@ analysis::PairCriteria pairCriteria(const scene::Scene& s) {
   c.box_length_a = s.box[0];
   c.h_over_a = 0.5 * s.box[2];
   c.scatter_distance_a = s.stop_scatter_distance;
+  c.interaction_range_h = s.interaction_range_h;
   c.settle_window = s.stop_window;
   c.settle_speed_a = s.stop_speed;
   return c;

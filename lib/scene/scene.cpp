@@ -248,7 +248,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   const Table& rn = section(t, "run", true);
   const std::string unit = s.kind == Kind::Shear ? "strain" : "advection_times";
   onlyKeys(rn, "run", {unit, "steps", "output_every", "snapshot_every", "mesh_every", "stop_when", "stop_window", "stop_speed",
-                       "stop_scatter_distance"});
+                       "stop_scatter_distance", "interaction_range"});
   const bool by_steps = rn.find("steps") != rn.end();
   if (by_steps && rn.find(unit) != rn.end()) bad("run.steps", "give either run." + unit + " or run.steps, not both");
   if (by_steps) {
@@ -280,6 +280,10 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   if (s.stop_when == StopWhen::PairDecided && !(s.stop_scatter_distance < 0.5 * s.box[0]))
     bad("run.stop_scatter_distance", "must be below half the box length (" + std::to_string(0.5 * s.box[0]) +
                                          " a): farther, the nearest image is the partner's other side");
+  s.interaction_range_h = number(rn, "run", "interaction_range", 2, false, 0, 1e4, true);
+  if (s.stop_when == StopWhen::PairDecided && !(s.interaction_range_h * 0.5 * s.box[2] < s.stop_scatter_distance))
+    bad("run.interaction_range", "(units of h) must lie below run.stop_scatter_distance (" +
+                                     std::to_string(s.stop_scatter_distance / (0.5 * s.box[2])) + " h)");
   return s;
 }
 

@@ -66,6 +66,9 @@ struct Scene {
   // it is a stable capture once dx and both z have changed by at most
   // stop_speed (a per t_ad) for stop_window.
   double stop_scatter_distance = 10;
+  // A pair settled (or bounded at the end) farther apart than this (units of
+  // h) is scattered, frozen apart, not captured (pair_trajectory.hpp).
+  double interaction_range_h = 2;
   std::string source;       // the scene text as read, for provenance
   // The radius the capsule meshes are built at: a - radius_correction.
   double meshRadius() const { return a - radius_correction; }

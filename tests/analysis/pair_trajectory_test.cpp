@@ -155,6 +155,36 @@ TEST(PairTrajectory, PassAndCapture) {
   EXPECT_NEAR(r.dx_eq_a, -2.5, 5e-3);
 }
 
+TEST(PairTrajectory, SettlingApartBeyondTheInteractionRangeIsAScatter) {
+  // Both capsules migrate to the centreline while the leader draws away from
+  // 3a to 7.5a, then they move at one speed: settled, but 3h apart, beyond
+  // the interaction range (2h = 5a): scattered, frozen apart. The same
+  // drift stopping at 4.5a (1.8h) is a stable capture.
+  for (const double end : {7.5, 4.5}) {
+    auto dx = [end](double t) { return step(t, 80, 20, 3, end); };
+    const auto s = pair(dx, [](double t) { return step(t, 60, 20, 0.2, 0.0); },
+                        [](double t) { return step(t, 60, 20, -0.5, 0.0); }, 600);
+    const auto r = classifyPair(s, criteria(), false);
+    EXPECT_TRUE(r.decided) << end;
+    EXPECT_NEAR(r.dx_eq_a, end, 5e-3);  // the tanh tail still creeps (below settle_speed) in the window
+    EXPECT_FALSE(r.approached);
+    if (end > 5) {
+      EXPECT_EQ(r.type, PairType::Scatter);
+      EXPECT_EQ(r.stability, PairStability::None);
+      EXPECT_TRUE(r.frozen_apart);
+      EXPECT_LT(r.t_scatter, 0);  // never reached the scatter distance
+    } else {
+      EXPECT_EQ(r.type, PairType::Capture);
+      EXPECT_EQ(r.stability, PairStability::Stable);
+      EXPECT_FALSE(r.frozen_apart);
+    }
+  }
+  // A range above the scatter distance is refused by name.
+  auto c = criteria();
+  c.interaction_range_h = 5;  // 12.5a > 10a
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
 TEST(PairTrajectory, PartiallyStableOnlyAtTheEnd) {
   // A persistent oscillation 3a +- 0.4a (period 40): bounded, never settled.
   auto dx = [](double t) { return 3 + 0.4 * std::sin(2 * kPi * t / 40); };

@@ -86,6 +86,7 @@ output_every = 1.0
 stop_when = "pair_decided"
 stop_window = 10
 stop_scatter_distance = 4.0
+interaction_range = 1.0
 TOML
 msg=$("$sp" run "$work/pair.toml" --out "$work/pair" --no-csv 2>&1 >/dev/null); rc=$?
 check "pair run stops once scattered" '[ $rc -eq 0 ] && grep -q "stopped once decided: pair decided: scatter" <<<"$msg"'
