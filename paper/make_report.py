@@ -121,7 +121,7 @@ def _fill(text, summaries, where):
 def _verdict(rule, within, value, where):
     if rule is None:
         return "not evaluated"
-    env = {"value": value, "abs": abs, "min": min, "max": max, "len": len, "all": all, "any": any}
+    env = {"value": value, "abs": abs, "min": min, "max": max, "len": len, "all": all, "any": any, "sum": sum}
     try:
         if eval(rule, {"__builtins__": {}}, env):
             return "agrees"
@@ -201,7 +201,9 @@ def build(spec_path):
         for c in fig.get("claim", []):
             cw = f"{where} claim '{c['claim']}'"
             short = c.get("tier", fig.get("tier_short", fig.get("tier", "")))
-            if pending or c.get("pending"):
+            # In a pending figure a claim is judged when the summary its value reads is there.
+            source = re.sub(r"^\w+\(", "", c.get("value", "")).partition(":")[0]
+            if c.get("pending") or (pending and source not in summaries):
                 claims.append((c["claim"], c["paper"], c.get("pending", "—"), "not run", short))
                 continue
             value = _value(summaries, c["value"], cw) if "value" in c else None

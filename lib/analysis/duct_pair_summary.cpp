@@ -52,6 +52,9 @@ std::string claim(const std::string& what, const std::string& paper, const std::
          ", \"agrees\": " + jsonBool(agrees) + ", \"rule\": " + jsonString(rule) + "}";
 }
 
+// Resolutions given to a few digits: equal on a grid far finer than that.
+bool sameA(double x, double y) { return std::llround(x * 1e6) == std::llround(y * 1e6); }
+
 }  // namespace
 
 PairCriteria runPairCriteria(const run::RunRecord& r) { return run::pairCriteria(r.scene); }
@@ -201,7 +204,11 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   const PairMapStatements st = summarisePairMap(outcomes);
   out.statements = st;
 
-  o << ",\n \"map_a\": " << jsonNumber(st.map_a) << ", \"undecided\": " << st.undecided << ",\n \"panels\": [";
+  o << ",\n \"map_a\": " << jsonNumber(st.map_a) << ", \"map_a_by_La\": {";
+  for (auto it = st.map_a_by_la.begin(); it != st.map_a_by_la.end(); ++it)
+    o << (it == st.map_a_by_la.begin() ? "" : ", ") << jsonString(jsonNumber(double(it->first) * 1e-6)) << ": "
+      << jsonNumber(it->second);
+  o << "}, \"undecided\": " << st.undecided << ",\n \"panels\": [";
   for (std::size_t i = 0; i < st.cells.size(); ++i) {
     const auto& c = st.cells[i];
     o << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonNumber(c.a) << ", \"La\": " << jsonNumber(c.la)
@@ -239,19 +246,21 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
     for (std::size_t j = 0; j < c.a.size(); ++j)
       o << (j ? ", " : "") << "{\"a\": " << jsonNumber(c.a[j]) << ", \"mach\": " << jsonNumber(c.mach[j]) << ", \"name\": " << jsonString(c.names[j])
         << ", \"type\": " << jsonString(name(c.type[j])) << ", \"stability\": " << stabilityJson(c.stability[j]) << "}";
-    o << "], \"type_kept\": " << jsonBool(c.type_kept) << ", \"stability_kept\": " << jsonBool(c.stability_kept) << "}";
+    o << "], \"type_kept\": " << jsonBool(c.type_kept) << ", \"stability_kept\": " << jsonBool(c.stability_kept)
+      << ", \"has_finer\": " << jsonBool(c.has_finer) << ", \"type_kept_from_map\": " << jsonBool(c.type_kept_from_map) << "}";
   }
-  o << "], \"convergence_kept_type\": " << st.kept_type << ", \"convergence_kept_stability\": " << st.kept_stability;
+  o << "], \"convergence_kept_type\": " << st.kept_type << ", \"convergence_kept_stability\": " << st.kept_stability
+    << ", \"convergence_with_finer\": " << st.with_finer << ", \"convergence_kept_type_from_map\": " << st.kept_type_from_map;
 
   // The paper's statements (§4.2), each with our number at the map resolution.
   auto cell = [&](double la, double dx0) -> const PairMapCell* {
     for (const auto& c : st.cells)
-      if (c.a == st.map_a && c.la == la && c.dx0_a == dx0) return &c;
+      if (sameA(c.a, st.mapA(la)) && c.la == la && c.dx0_a == dx0) return &c;
     return nullptr;
   };
   auto line = [&](double la, double dx0, double zl) -> const PairMapLine* {
     for (const auto& l : st.lines)
-      if (l.a == st.map_a && l.la == la && l.dx0_a == dx0 && std::fabs(l.z0_lead_h - zl) < 1e-6) return &l;
+      if (sameA(l.a, st.mapA(la)) && l.la == la && l.dx0_a == dx0 && std::fabs(l.z0_lead_h - zl) < 1e-6) return &l;
     return nullptr;
   };
   auto per_la = [&](double la) -> const PairMapLa* {
@@ -298,7 +307,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   std::ostringstream m;
   int block = 0;
   for (const auto& c : st.cells) {
-    if (c.a != st.map_a) continue;
+    if (!sameA(c.a, st.mapA(c.la))) continue;
     m << "# block " << block++ << ": La = " << c.la << ", dx0 = " << c.dx0_a
       << "a; columns z0_lag/h, z0_lead/h, type (0 undecided, 1 swap & scatter, 2 pass & scatter, 3 capture, 4 scatter, "
          "5 swap & capture, 6 pass & capture), stability (0 scattered or undecided, 1 stable, 2 partially stable), name\n";

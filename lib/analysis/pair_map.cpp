@@ -13,14 +13,25 @@ namespace {
 long long key(double v) { return std::llround(v * 1e6); }
 }  // namespace
 
+double PairMapStatements::mapA(double la) const {
+  const auto it = map_a_by_la.find(key(la));
+  return it == map_a_by_la.end() ? map_a : it->second;
+}
+
 PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes) {
   PairMapStatements s;
   // The map resolution: the one with the most runs (ties: the finer).
   std::map<long long, int> per_a;
-  for (const auto& o : outcomes) ++per_a[key(o.a)];
+  std::map<long long, std::map<long long, int>> per_la_a;
+  for (const auto& o : outcomes) ++per_a[key(o.a)], ++per_la_a[key(o.la)][key(o.a)];
   int most = 0;
   for (const auto& [a, n] : per_a)
     if (n >= most) most = n, s.map_a = double(a) * 1e-6;
+  for (const auto& [la, m] : per_la_a) {
+    int best = 0;
+    for (const auto& [a, n] : m)
+      if (n >= best) best = n, s.map_a_by_la[la] = double(a) * 1e-6;
+  }
 
   std::map<std::tuple<long long, long long, long long>, PairMapCell> cells;
   std::map<long long, PairMapLa> las;
@@ -57,7 +68,7 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
       ln.partial_dx_max_a = std::max(ln.partial_dx_max_a, o.c.tail_dx_max_a);
     }
     by_start[{key(o.la), key(o.dx0_a), key(o.z0_lead_h), key(o.z0_lag_h)}].push_back(&o);
-    if (key(o.a) != key(s.map_a)) continue;
+    if (key(o.a) != key(s.mapA(o.la))) continue;
     at_map[{key(o.la), key(o.dx0_a), key(o.z0_lead_h), key(o.z0_lag_h)}] = &o;
     auto& l = las[key(o.la)];
     l.la = o.la;
@@ -102,6 +113,7 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
     PairConvergence c;
     const DuctPairOutcome* finest = by_a.rbegin()->second;
     c.la = finest->la, c.dx0_a = finest->dx0_a, c.z0_lead_h = finest->z0_lead_h, c.z0_lag_h = finest->z0_lag_h;
+    bool seen_map = false;
     for (const auto& [ka, o] : by_a) {
       c.a.push_back(o->a);
       c.mach.push_back(o->mach);
@@ -110,7 +122,16 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
       c.stability.push_back(o->c.stability);
       c.type_kept = c.type_kept && o->c.type == finest->c.type;
       c.stability_kept = c.stability_kept && o->c.stability == finest->c.stability;
+      const long long at = key(o->a), map = key(s.mapA(o->la));
+      if (at >= map) c.type_kept_from_map = c.type_kept_from_map && o->c.type == finest->c.type;
+      // Finer than the map: a larger a, or the map's a at a lower Mach number
+      // (by_a lists one a's runs from the highest Mach down: the first is the tier's).
+      if (at == map) c.has_finer = c.has_finer || seen_map, seen_map = true;
+      if (at > map) c.has_finer = true;
     }
+    c.type_kept_from_map = c.type_kept_from_map && c.has_finer;
+    s.with_finer += c.has_finer;
+    s.kept_type_from_map += c.type_kept_from_map;
     s.kept_type += c.type_kept;
     s.kept_stability += c.stability_kept;
     s.convergence.push_back(c);
@@ -120,7 +141,7 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
   std::map<long long, std::map<long long, double>> frac_by_dx0;  // dx0 -> La -> fraction
   std::map<long long, std::map<long long, double>> frac_by_la;   // La -> dx0 -> fraction
   for (const auto& c : s.cells)
-    if (key(c.a) == key(s.map_a) && c.decided) {
+    if (key(c.a) == key(s.mapA(c.la)) && c.decided) {
       frac_by_dx0[key(c.dx0_a)][key(c.la)] = c.capture_fraction;
       frac_by_la[key(c.la)][key(c.dx0_a)] = c.capture_fraction;
     }

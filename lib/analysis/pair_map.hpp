@@ -3,6 +3,7 @@
 // Figs. 7-8) and the paper's statements about it, as numbers. Pure
 // functions on classified outcomes (analysis/pair_trajectory.hpp).
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ struct PairConvergence {
   std::vector<PairStability> stability;
   bool type_kept = true;               // every resolution's type equals the finest one's
   bool stability_kept = true;
+  // The same over the map resolution and finer only (the tier's own check;
+  // coarser runs chart where the method fails). False without a finer run.
+  bool type_kept_from_map = true;
+  bool has_finer = false;
 };
 
 struct PairMapStatements {
@@ -73,8 +78,13 @@ struct PairMapStatements {
   bool new_types_fall_with_la = true;   // swap & capture + pass & capture counts non-increasing in La
   bool partially_stable_only_below_100 = true;  // none at La >= 100, some below
   bool symmetry_grows_as_la_falls = true;       // mirror_symmetry non-increasing in La
-  double map_a = 0;                      // that resolution
+  double map_a = 0;                      // that resolution (the most runs over all La)
+  // Each La's map resolution: its own most common a (ties: the finer). Fig. 7
+  // runs La = 1 at a = 12, where La = 10 and 100 run at a = 8.
+  std::map<long long, double> map_a_by_la;  // key: llround(La * 1e6)
+  double mapA(double la) const;
   int kept_type = 0, kept_stability = 0; // of the convergence starts
+  int with_finer = 0, kept_type_from_map = 0;  // starts with a run finer than the map's; of them, type kept
 };
 
 PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes);

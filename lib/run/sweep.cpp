@@ -217,7 +217,7 @@ SweepSpec loadSweep(const std::string& path) {
     }
   }
   const auto& t = root.as_table();
-  r.onlyKeys(t, "", {"scene", "scenes", "tiers", "default_tier", "results", "rows", "table", "product", "post"});
+  r.onlyKeys(t, "", {"scene", "scenes", "tiers", "tier_rows", "default_tier", "results", "rows", "table", "product", "post"});
   const auto rel = [&](const std::string& p) { return (fs::path(s.dir) / p).lexically_normal().string(); };
   s.scene_path = rel(r.str(t, "", "scene", true));
   if (!fs::is_regular_file(s.scene_path)) r.bad("scene", "no scene file " + s.scene_path);
@@ -278,6 +278,23 @@ SweepSpec loadSweep(const std::string& path) {
     }
     checkName(r, "rows", row.name);
     if (!names.insert(row.name).second) r.bad("rows", "run name '" + row.name + "' appears twice");
+  }
+  if (const auto tr = t.find("tier_rows"); tr != t.end()) {
+    if (!tr->second.is_table()) r.bad("tier_rows", "must be a table of tier = [[pattern, override, ...], ...]");
+    for (const auto& [tier, v] : tr->second.as_table()) {
+      const std::string key = "tier_rows." + tier;
+      if (std::none_of(s.tiers.begin(), s.tiers.end(), [&](const auto& x) { return x.first == tier; }))
+        r.bad(key, "'" + tier + "' is not one of the tiers");
+      if (!v.is_array()) r.bad(key, "must be an array of [pattern, override, ...] arrays");
+      for (const auto& e : v.as_array()) {
+        auto f = r.strings(e, key);
+        if (f.size() < 2) r.bad(key, "an entry needs a row pattern and at least one override");
+        if (std::none_of(s.rows.begin(), s.rows.end(),
+                         [&](const SweepRow& row) { return fnmatch(f.front().c_str(), row.name.c_str(), 0) == 0; }))
+          r.bad(key, "pattern '" + f.front() + "' matches no run");
+        s.tier_rows[tier].emplace_back(f.front(), std::vector<std::string>(f.begin() + 1, f.end()));
+      }
+    }
   }
   if (const auto p = t.find("post"); p != t.end()) {
     if (!p->second.is_table()) r.bad("post", "must be a table [post]");
@@ -481,6 +498,9 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
     e.row.scene_text = row.scene_text;
     e.row.overrides = tier_overrides;
     e.row.overrides.insert(e.row.overrides.end(), row.overrides.begin(), row.overrides.end());
+    if (const auto tr = spec.tier_rows.find(tier); tr != spec.tier_rows.end())
+      for (const auto& [pattern, sets] : tr->second)
+        if (fnmatch(pattern.c_str(), row.name.c_str(), 0) == 0) e.row.overrides.insert(e.row.overrides.end(), sets.begin(), sets.end());
     try {
       scene::derive(scene::parseScene(e.row.scene_text, e.row.scene_path, e.row.overrides));
     } catch (const std::exception& x) {

@@ -39,6 +39,10 @@ struct SweepSpec {
   std::string scene_path, scene_text;    // the scene every row starts from unless it names another
   std::map<std::string, std::pair<std::string, std::string>> scenes;  // [scenes] name -> (path, text)
   std::vector<std::pair<std::string, std::vector<std::string>>> tiers;  // sorted by name
+  // [tier_rows] tier = [[pattern, override, ...], ...]: in that tier, rows
+  // whose names match the shell pattern get these overrides after their own
+  // (a resolution some rows need at one tier: Fig. 7's La = 1 runs at a = 12).
+  std::map<std::string, std::vector<std::pair<std::string, std::vector<std::string>>>> tier_rows;
   std::string default_tier;              // --tier when none is given
   std::string results;                   // --out default: results/<tier> (absolute; empty: none)
   std::vector<SweepRow> rows;            // product rows first (first axis outermost), then `rows`, then `table`

@@ -56,7 +56,9 @@ def main():
     # chi = 0.2: capsules half as large in the same duct, i.e. in units of a
     # the duct doubles: 2h = 10a, 2w = 20a, L = 70a (h/a = 5).
     big = ["box.size=[70.0, 20.0, 10.0]"]
-    rows = [pair(f"pair_dx{dx0}", 15, dx0, 0.2, -0.2, 5.0, big) for dx0 in (3, 6)]
+    # The pair thresholds scale with h: scattered at 4h = 20a (10a = 4h at
+    # chi = 0.4), beyond the interaction range 2h = 10a (fig07 README).
+    rows = [pair(f"pair_dx{dx0}", 15, dx0, 0.2, -0.2, 5.0, big + ["run.stop_scatter_distance=20"]) for dx0 in (3, 6)]
     rows.append(single("single", 15, 0.2, 5.0, big))
     write(os.path.join(here, "..", "fig11", "runs.tsv"), rows, "# Set B (Fig. 11): name, [scene=single], overrides (../fig09/make_tables.py)\n")
 

@@ -121,6 +121,17 @@ TEST(PairMap, ComparesTheSameStartAcrossResolutions) {
   }
   // the map statements stay those of a = 6
   EXPECT_EQ(s.la[0].runs, 8);
+  // all three have a finer run than the map's a = 6; two keep the type from a = 6 up
+  EXPECT_EQ(s.with_finer, 3);
+  EXPECT_EQ(s.kept_type_from_map, 2);
+  // a run coarser than the map's that changes type does not count against it
+  auto w = syntheticMap();
+  w.push_back(outcome(100, 3, 0.2, -0.4, PairType::Undecided, PairStability::None, 4));  // a coarse run failed
+  w.push_back(outcome(100, 3, 0.2, -0.4, PairType::Capture, PairStability::Stable, 8));
+  const auto t = summarisePairMap(w);
+  ASSERT_EQ(t.convergence.size(), 1u);
+  EXPECT_FALSE(t.convergence[0].type_kept);
+  EXPECT_TRUE(t.convergence[0].type_kept_from_map);
 }
 
 TEST(PairMap, FailedRunsAreCountedApart) {
@@ -147,4 +158,33 @@ TEST(PairMap, TheMachNumberIsAResolutionVariantToo) {
   EXPECT_DOUBLE_EQ(s.convergence[0].mach[0], 0.144);
   EXPECT_DOUBLE_EQ(s.convergence[0].mach[1], 0.1);
   EXPECT_FALSE(s.convergence[0].type_kept);
+}
+
+TEST(PairMap, EachLaAtItsOwnResolution) {
+  // Fig. 7's default tier: La = 1 at a = 12 (8 runs), La = 100 at a = 8 (8
+  // runs) plus two a = 12 convergence runs of La = 100. La = 1's map is its
+  // a = 12 runs, La = 100's its a = 8 runs: every run at its La's map
+  // resolution counts, the La = 100 a = 12 pair only as a convergence variant.
+  std::vector<DuctPairOutcome> v;
+  const double zs[] = {-0.4, -0.2, 0.2, 0.4};
+  for (double dx0 : {3.0, 5.0})
+    for (double zg : zs) {
+      v.push_back(outcome(1, dx0, 0.2, zg, PairType::Capture, PairStability::Stable, 12, 2.6));
+      v.push_back(outcome(100, dx0, 0.2, zg, zg < 0 ? PairType::Capture : PairType::Scatter, PairStability::Stable, 8, 3.0));
+    }
+  v.push_back(outcome(100, 3, 0.2, -0.4, PairType::Capture, PairStability::Stable, 12, 3.0));
+  v.push_back(outcome(100, 3, 0.2, 0.4, PairType::Scatter, PairStability::None, 12));
+  const auto s = summarisePairMap(v);
+  EXPECT_DOUBLE_EQ(s.mapA(1), 12);
+  EXPECT_DOUBLE_EQ(s.mapA(100), 8);
+  ASSERT_EQ(s.la.size(), 2u);
+  EXPECT_EQ(s.la[0].runs, 8);      // La = 1: all eight, at a = 12
+  EXPECT_EQ(s.la[0].captures, 8);
+  EXPECT_EQ(s.la[1].runs, 8);      // La = 100: the eight at a = 8, not the two at 12
+  EXPECT_EQ(s.la[1].captures, 4);
+  EXPECT_EQ(s.convergence.size(), 2u);
+  EXPECT_EQ(s.kept_type, 2);
+  EXPECT_EQ(s.with_finer, 2);          // both La = 100 starts have an a = 12 run above the map's a = 8
+  EXPECT_EQ(s.kept_type_from_map, 2);
+  EXPECT_TRUE(s.capture_falls_with_la);  // 1.0 at La = 1 (a = 12) against 0.5 at La = 100 (a = 8)
 }

@@ -213,5 +213,14 @@ expect "no tier 'u' (tiers: t)" $'scene = "scene.toml"\nrows = [["a"]]\n[tiers]\
 expect "key 'product.exclude': 'zz' is not a generated run name" $'scene = "scene.toml"\n[tiers]\nt = []\n[product]\nname = "r{x}"\nexclude = ["zz"]\n[[product.axis]]\nname = "x"\nvalues = [1]\nset = []' --tier t
 expect "key 'rows': run 'a' names scene 'x', not one of" $'scene = "scene.toml"\nrows = [["a", "scene=x"]]\n[tiers]\nt = []' --tier t
 expect "key 'scenes.s': no scene file" $'scene = "scene.toml"\nrows = [["a"]]\n[scenes]\ns = "nope.toml"\n[tiers]\nt = []' --tier t
+expect "key 'tier_rows.q': 'q' is not one of the tiers" $'scene = "scene.toml"\nrows = [["a"]]\n[tiers]\nt = []\n[tier_rows]\nq = [["a", "flow.Re_p=1"]]' --tier t
+expect "key 'tier_rows.t': pattern 'zz' matches no run" $'scene = "scene.toml"\nrows = [["a"]]\n[tiers]\nt = []\n[tier_rows]\nt = [["zz", "flow.Re_p=1"]]' --tier t
+expect "key 'tier_rows.t': an entry needs a row pattern and at least one override" $'scene = "scene.toml"\nrows = [["a"]]\n[tiers]\nt = []\n[tier_rows]\nt = [["a"]]' --tier t
+# [tier_rows]: the matching rows get the tier's extra overrides after their own, in that tier only.
+printf 'scene = "scene.toml"\nrows = [["a1", "flow.Re_p=0.2"], ["b1", "flow.Re_p=0.3"]]\n[tiers]\nt = ["capsule.0.Ca=0.1"]\nu = []\n[tier_rows]\nt = [["a*", "flow.Re_p=0.25", "capsule.0.Ca=0.12"]]\n' > "$work/fig/tier_rows.toml"
+listed=$("$sp" sweep "$work/fig/tier_rows.toml" --tier t --out "$work/tr" --list 2>&1)
+listed_u=$("$sp" sweep "$work/fig/tier_rows.toml" --tier u --out "$work/tru" --list 2>&1)
+check "[tier_rows]: the matching row gets the overrides after its own, the others and other tiers not" \
+  'grep -q "^a1 .*--set .capsule.0.Ca=0.1. --set .flow.Re_p=0.2. --set .flow.Re_p=0.25. --set .capsule.0.Ca=0.12.$" <<<"$listed" && grep -q "^b1 .*--set .flow.Re_p=0.3.$" <<<"$listed" && ! grep -q "0.25" <<<"$listed_u"'
 expect "run 'a' (tier t): scene key 'flow.Re_q': unknown key" $'scene = "scene.toml"\nrows = [["a", "flow.Re_q=1"]]\n[tiers]\nt = []' --tier t
 exit $fail
