@@ -11,8 +11,8 @@ a number in the report is read from a summary, so the two cannot drift.
 
 A figure whose summary is missing stops the report with its path named,
 unless the figure is marked pending (with the reason), and a pending figure
-whose summary exists stops it too (remove the mark). Costs (runs, node
-updates, wall time) are read from the run directories' series.h5.
+whose summaries all exist stops it too (remove the mark). Costs (runs, node
+updates, wall time) are read from the committed run directories' series.h5.
 
 usage: make_report.py [--check] [--spec FILE] [--root DIR] [--out FILE]
   --check  fail if the report would change (the committed one is stale)
@@ -137,6 +137,14 @@ def _verdict(rule, within, value, where):
 def _cost(results_dirs):
     os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")  # a run still writing its file is skipped, not waited for
     import h5py  # Debian python3-h5py (make deps)
+    # The committed runs only (in a git checkout): the report describes what
+    # the repository holds, the same on a fresh clone as here.
+    import subprocess
+    try:
+        tracked = set(subprocess.run(["git", "-C", ROOT, "ls-files", "--", *results_dirs], capture_output=True,
+                                     text=True, check=True).stdout.split("\n"))
+    except (OSError, subprocess.CalledProcessError):
+        tracked = None
     runs, updates, wall, threads = 0, 0.0, 0.0, set()
     for d in results_dirs:
         path = os.path.join(ROOT, d)
@@ -144,7 +152,7 @@ def _cost(results_dirs):
             raise ReportError(f"results folder {d} is missing")
         for name in sorted(os.listdir(path)):
             f = os.path.join(path, name, "series.h5")
-            if not os.path.isfile(f):
+            if not os.path.isfile(f) or (tracked is not None and os.path.join(d, name, "series.h5") not in tracked):
                 continue
             try:
                 h = h5py.File(f, "r")
@@ -160,8 +168,8 @@ def _cost(results_dirs):
                 for k in ("nodes_x", "nodes_y", "nodes_z"):
                     n *= float(a.get(k, 0))
                 if n == 0:  # runs older than the nodes_* attributes: the derived text has the lattice
-                    d = a.get("derived", b"")
-                    m = re.search(r"lattice\s+(\d+) x (\d+) x (\d+) nodes", d.decode() if isinstance(d, bytes) else d)
+                    text = a.get("derived", b"")
+                    m = re.search(r"lattice\s+(\d+) x (\d+) x (\d+) nodes", text.decode() if isinstance(text, bytes) else text)
                     n = float(m.group(1)) * float(m.group(2)) * float(m.group(3)) if m else 0.0
                 updates += n * float(a.get("steps_done", 0))
                 wall += float(a.get("wall_seconds_total", a.get("wall_seconds", 0)))
