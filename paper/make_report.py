@@ -121,7 +121,8 @@ def _fill(text, summaries, where):
 def _verdict(rule, within, value, where):
     if rule is None:
         return "not evaluated"
-    env = {"value": value, "abs": abs, "min": min, "max": max, "len": len, "all": all, "any": any, "sum": sum}
+    env = {"value": value, "abs": abs, "min": min, "max": max, "len": len, "all": all, "any": any, "sum": sum,
+           "as_list": lambda v: v if isinstance(v, list) else [v]}
     try:
         if eval(rule, {"__builtins__": {}}, env):
             return "agrees"
