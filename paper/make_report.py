@@ -121,12 +121,13 @@ def _fill(text, summaries, where):
 def _verdict(rule, within, value, where):
     if rule is None:
         return "not evaluated"
-    env = {"value": value, "abs": abs, "min": min, "max": max, "len": len, "all": all, "any": any, "sum": sum,
+    env = {"value": value, "abs": abs, "min": min, "max": max, "len": len, "all": all, "any": any, "sum": sum, "range": range, "set": set,
            "as_list": lambda v: v if isinstance(v, list) else [v]}
     try:
-        if eval(rule, {"__builtins__": {}}, env):
+        # env as globals: a generator in a rule sees value (locals do not reach nested scopes)
+        if eval(rule, {"__builtins__": {}, **env}):
             return "agrees"
-        if within and eval(within, {"__builtins__": {}}, env):
+        if within and eval(within, {"__builtins__": {}, **env}):
             return "agrees within the resolution error"
     except Exception as e:  # a rule that cannot be evaluated is a report error, not a verdict
         raise ReportError(f"{where}: rule '{rule}' on {value!r}: {e}")
