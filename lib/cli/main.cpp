@@ -46,7 +46,9 @@ commands:
              --capsules N [--faces F --a A]: cost of N capsules in a duct
              (default the paper's pair box 560x160x80, a = 16, 5120 faces);
              --half: its half y >= 0 by symmetry; --compare-half: whole and
-             half alternately (--repetitions rounds), with the median ratios
+             half alternately (--repetitions rounds), with the median ratios;
+             in the half box the capsules go by halves (mirror symmetry) unless
+             --whole-meshes; --compare-mirror: both, alternately
   validate   run a rung of the validation ladder: validate RUNG [--quick] [--json]
              rungs: fluid, membrane, capsule-shear, shear-pair, duct-migration
   run        run a scene: run SCENE.toml [--out DIR] [--set section.key=value ...] [--no-csv]
@@ -97,11 +99,17 @@ int capsuleBench(cli::Args& a, long capsules) {
   if (cfg.threads < 1 || cfg.steps < 1) throw std::invalid_argument("--threads and --steps must be >= 1");
   const bool json = a.flag("json");
   const bool compare_half = a.flag("compare-half");
+  const bool compare_mirror = a.flag("compare-mirror");
   cfg.half = a.flag("half");
+  cfg.mirror = !a.flag("whole-meshes");
   const long rounds = a.integer("repetitions", 3);
   a.finish();
   if (compare_half) {
     std::cout << perf::compareHalfBox(cfg, int(rounds)) << "\n";
+    return 0;
+  }
+  if (compare_mirror) {
+    std::cout << perf::compareMirror(cfg, int(rounds)) << "\n";
     return 0;
   }
   const auto r = perf::runCapsuleBench(cfg);

@@ -211,14 +211,16 @@ NodeBox ImmersedBoundary::spreadToBuffer(const std::vector<Vec3>& points, const 
 }
 
 NodeBox ImmersedBoundary::spreadToBuffer(const Stencils& st, const std::vector<Vec3>& F, std::vector<Vec3>& buffer,
-                                         Vec3& dropped) const {
+                                         Vec3& dropped, const std::vector<char>* fold) const {
   if (st.size() != F.size()) throw std::invalid_argument("spread: points and forces differ in number");
+  if (fold && fold->size() != st.size()) throw std::invalid_argument("spread: one fold flag per point needed");
   const NodeBox nb = stencilBox(st);
   buffer.assign(std::size_t(nb.size[0] * nb.size[1] * nb.size[2]), Vec3{0, 0, 0});
   for (std::size_t p = 0; p < st.size(); ++p) {
     const PointStencil& s = st[p];
+    const bool folded = fold && (*fold)[p];
     // Wholly across a symmetry face (and near no wall): every share is dropped.
-    if (s.mirrored && !s.wall) continue;
+    if (s.mirrored && !s.wall && !folded) continue;
     for (int k = 0; k < s.a[2].count; ++k)
       for (int j = 0; j < s.a[1].count; ++j)
         for (int i = 0; i < s.a[0].count; ++i) {
@@ -229,8 +231,15 @@ NodeBox ImmersedBoundary::spreadToBuffer(const Stencils& st, const std::vector<V
               continue;
             }
             // Beyond a symmetry face: the mirror half of the mesh puts this
-            // share on the image node; nothing to add here.
-            if (s.a[0].mirror[i] || s.a[1].mirror[j] || s.a[2].mirror[k]) continue;
+            // share on the image node, or, for a folded point (the mesh's
+            // mirror half is not spread), this point does, mirrored.
+            const int n[3] = {i, j, k};
+            if (s.a[0].mirror[i] || s.a[1].mirror[j] || s.a[2].mirror[k]) {
+              if (!folded) continue;
+              Vec3& b = buffer[nb.index(s.a[0].boxIndex(i), s.a[1].boxIndex(j), s.a[2].boxIndex(k))];
+              for (int d = 0; d < 3; ++d) b[d] += (s.a[d].mirror[n[d]] ? -F[p][d] : F[p][d]) * wgt;
+              continue;
+            }
           }
           Vec3& b = buffer[nb.index(s.a[0].raw[i], s.a[1].raw[j], s.a[2].raw[k])];
           for (int d = 0; d < 3; ++d) b[d] += F[p][d] * wgt;

@@ -17,7 +17,8 @@
 // share beyond the plane, so that every fluid node gets exactly the force it
 // gets in the full box (its mirror twin gets the same from the mirror half
 // of the mesh). Folding that share onto the image as well would count it
-// twice.
+// twice, unless the mirror half is not spread at all: a mesh that goes by
+// halves (membrane/mirror.hpp) spreads its kept half with `fold` instead.
 #include <array>
 #include <vector>
 
@@ -105,9 +106,13 @@ class ImmersedBoundary {
   // Adds the force dropped beyond walls to `dropped`.
   NodeBox spreadToBuffer(const std::vector<Vec3>& points, const std::vector<Vec3>& F, std::vector<Vec3>& buffer,
                          Vec3& dropped) const;
-  // The same from the points' stencils.
+  // The same from the points' stencils. With `fold` (one flag per point), a
+  // flagged point also puts the share beyond a symmetry face on the image
+  // node, mirrored: the share its mirror twin, which is then not spread,
+  // would put there (a mirrored mesh spreads its kept half only; a point on
+  // the plane is its own twin and is not flagged).
   NodeBox spreadToBuffer(const Stencils& stencils, const std::vector<Vec3>& F, std::vector<Vec3>& buffer,
-                         Vec3& dropped) const;
+                         Vec3& dropped, const std::vector<char>* fold = nullptr) const;
 
  private:
   // The node box around all stencils: fluid nodes only on non-periodic axes,

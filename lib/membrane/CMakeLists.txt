@@ -8,6 +8,7 @@ add_library(softpair_membrane STATIC
   volume.cpp
   repulsion.cpp
   capsule.cpp
+  mirror.cpp
 )
 target_include_directories(softpair_membrane PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_compile_options(softpair_membrane PRIVATE ${SOFTPAIR_FLAGS})

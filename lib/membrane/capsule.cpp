@@ -53,7 +53,9 @@ std::vector<std::pair<int, ElementState>> Capsule::badElements(const std::vector
   std::vector<Vec3> n(nf);
   for (int i = 0; i < nf; ++i) n[i] = faceNormal(x, rest_.faces[i]);
   std::vector<std::pair<int, ElementState>> bad;
-  for (int i = 0; i < nf; ++i) {
+  const int nchecked = mirror_ ? int(mirror_->faces.size()) : nf;
+  for (int j = 0; j < nchecked; ++j) {
+    const int i = mirror_ ? mirror_->faces[j] : j;
     const Face& f = rest_.faces[i];
     const auto& nb = faceNeighbours_[i];
     const Vec3 orient = n[nb[0]] + n[nb[1]] + n[nb[2]];
@@ -71,6 +73,7 @@ void Capsule::checkElements(const std::vector<Vec3>& x) const {
 CapsuleEnergies Capsule::addForces(const std::vector<Vec3>& x, std::vector<Vec3>& f) const {
   if (f.size() != x.size()) throw std::invalid_argument("Capsule::addForces: force array size mismatch");
   checkElements(x);
+  if (mirror_) return addMirroredForces(x, f);
   CapsuleEnergies E;
   const ElasticLaw& law = params_.law;
   for (int i = 0; i < numFaces(); ++i) {
@@ -81,6 +84,53 @@ CapsuleEnergies Capsule::addForces(const std::vector<Vec3>& x, std::vector<Vec3>
   }
   if (params_.kappa_b > 0) E.bending = addBendingForces(x, edges_, theta0_, params_.kappa_b, f);
   if (params_.kappa_v > 0) E.volume = addVolumePenaltyForces(x, rest_.faces, V0_, params_.kappa_v, f);
+  return E;
+}
+
+void Capsule::setMirror(std::optional<MeshMirror> m) {
+  if (m && (m->vertexTwin.size() != rest_.vertices.size() || m->faceTwin.size() != rest_.faces.size() ||
+            m->edgeTwin.size() != edges_.size()))
+    throw std::invalid_argument("Capsule::setMirror: the mirror is of another mesh");
+  mirror_ = std::move(m);
+}
+
+// A representative element's force F_k on its vertex v_k counts for v_k, and
+// (unless the element is its own twin) its twin's force R F_k counts for
+// twin(v_k); only kept vertices accumulate. A vertex on the plane is its own
+// twin and so takes both shares, as it touches both elements.
+CapsuleEnergies Capsule::addMirroredForces(const std::vector<Vec3>& x, std::vector<Vec3>& f) const {
+  const MeshMirror& m = *mirror_;
+  CapsuleEnergies E;
+  auto add = [&](int v, const Vec3& F, bool self) {
+    if (m.kept[v]) f[v] += F;
+    if (!self) {
+      const int u = m.vertexTwin[v];
+      if (m.kept[u]) f[u] += m.reflectVector(F);
+    }
+  };
+  for (int i : m.faces) {
+    const Face& fc = rest_.faces[i];
+    const auto r = elementForces(params_.law, ref_[i], x[fc[0]], x[fc[1]], x[fc[2]]);
+    const bool self = m.selfFace(i);
+    for (int k = 0; k < 3; ++k) add(fc[k], r.force[k], self);
+    E.elastic += self ? r.energy : 2 * r.energy;
+  }
+  if (params_.kappa_b > 0) {
+    Vec3 fe[4];
+    for (int i : m.edges) {
+      const Edge& e = edges_[i];
+      const double Ee = edgeBendingForces(x, e, theta0_[i], params_.kappa_b, fe);
+      const bool self = m.selfEdge(i);
+      add(e.a, fe[0], self);
+      add(e.b, fe[1], self);
+      add(e.c, fe[2], self);
+      add(e.d, fe[3], self);
+      E.bending += self ? Ee : 2 * Ee;
+    }
+  }
+  if (params_.kappa_v > 0) E.volume = addVolumePenaltyForces(x, rest_.faces, V0_, params_.kappa_v, f);
+  for (std::size_t v = 0; v < f.size(); ++v)
+    if (!m.kept[v]) f[v] = m.reflectVector(f[m.vertexTwin[v]]);
   return E;
 }
 

@@ -11,6 +11,7 @@
 #include "membrane/bending.hpp"
 #include "membrane/elasticity.hpp"
 #include "membrane/mesh.hpp"
+#include "membrane/mirror.hpp"
 #include "membrane/volume.hpp"
 
 namespace softpair::membrane {
@@ -98,7 +99,18 @@ class Capsule {
   CapsuleDiagnostics diagnostics(const std::vector<Vec3>& x) const;
   CapsuleDiagnostics diagnostics() const { return diagnostics(x_); }
 
+  // On a symmetry plane of the flow (mirror.hpp): addForces then computes one
+  // element and one edge of each twin pair, gives the kept vertices their
+  // whole force and the others its mirror image, and checks only those
+  // elements (a twin's state is the mirror of its own). The caller keeps the
+  // positions symmetric (MeshMirror::symmetrise). Throws std::invalid_argument
+  // if the mirror is not of this mesh.
+  void setMirror(std::optional<MeshMirror> m);
+  const MeshMirror* mirror() const { return mirror_ ? &*mirror_ : nullptr; }
+
  private:
+  CapsuleEnergies addMirroredForces(const std::vector<Vec3>& x, std::vector<Vec3>& f) const;
+
   Mesh rest_;
   CapsuleParams params_;
   std::vector<Edge> edges_;
@@ -108,6 +120,7 @@ class Capsule {
   std::vector<double> edgeRest_;
   double V0_ = 0, A0_ = 0;
   std::vector<Vec3> x_;
+  std::optional<MeshMirror> mirror_;
 };
 
 }  // namespace softpair::membrane

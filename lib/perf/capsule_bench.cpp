@@ -41,6 +41,7 @@ CapsuleBenchResult runCapsuleBench(const CapsuleBenchConfig& cfg) {
   }
   run::CapsuleFlowParams params;
   params.repulsion = membrane::defaultRepulsion(cp.kappa_b, cp.law.kappa_s);
+  params.mirror_meshes = cfg.mirror;
   run::CapsuleFlow flow(std::move(fluid), std::move(caps), params);
   flow.run(4);  // warm-up
   const auto t0 = flow.phaseTimes();
@@ -62,13 +63,49 @@ std::string CapsuleBenchResult::toJson(const CapsuleBenchConfig& cfg) const {
   std::ostringstream o;
   o.precision(5);
   o << "{\"nx\": " << cfg.box.nodes[0] << ", \"ny\": " << cfg.box.nodes[1] << ", \"nz\": " << cfg.box.nodes[2]
-    << ", \"half\": " << (cfg.half ? "true" : "false")
+    << ", \"half\": " << (cfg.half ? "true" : "false") << ", \"mirrored_meshes\": " << (cfg.half && cfg.mirror ? "true" : "false")
     << ", \"precision\": \"" << lattice::name(cfg.fluid.precision) << "\", \"capsules\": " << cfg.capsules
     << ", \"faces\": " << 20 * (1 << (2 * cfg.subdivisions)) << ", \"vertices_per_capsule\": " << vertices
     << ", \"radius\": " << cfg.radius << ", \"threads\": " << cfg.threads << ", \"steps\": " << steps
     << ", \"fluid_ms\": " << fluid_ms << ", \"membrane_ms\": " << membrane_ms << ", \"spread_ms\": " << spread_ms
     << ", \"interpolate_ms\": " << interpolate_ms << ", \"overhead_fraction\": " << overhead_fraction
     << ", \"git_commit\": \"" << run::gitCommit() << "\"}";
+  return o.str();
+}
+
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double coupling(const CapsuleBenchResult& x) { return x.membrane_ms + x.spread_ms + x.interpolate_ms; }
+}  // namespace
+
+std::string compareMirror(CapsuleBenchConfig cfg, int rounds) {
+  if (rounds < 1) throw std::invalid_argument("--repetitions must be >= 1");
+  cfg.half = true;
+  std::ostringstream o;
+  std::vector<double> whole_share, mirror_share, coupling_ratio, step_ratio;
+  for (int r = 0; r < rounds; ++r) {
+    cfg.mirror = false;
+    const auto whole = runCapsuleBench(cfg);
+    o << whole.toJson(cfg) << "\n";
+    cfg.mirror = true;
+    const auto mirrored = runCapsuleBench(cfg);
+    o << mirrored.toJson(cfg) << "\n";
+    whole_share.push_back(whole.overhead_fraction);
+    mirror_share.push_back(mirrored.overhead_fraction);
+    coupling_ratio.push_back(coupling(mirrored) / coupling(whole));
+    step_ratio.push_back((mirrored.fluid_ms + coupling(mirrored)) / (whole.fluid_ms + coupling(whole)));
+  }
+  o.precision(4);
+  o << "{\"summary\": \"half box: meshes by halves against whole meshes\", \"rounds\": " << rounds
+    << ", \"coupling_share_whole_meshes_median\": " << median(whole_share)
+    << ", \"coupling_share_mirrored_median\": " << median(mirror_share)
+    << ", \"mirrored_over_whole_coupling_median\": " << median(coupling_ratio)
+    << ", \"mirrored_over_whole_coupled_step_median\": " << median(step_ratio) << ", \"git_commit\": \""
+    << run::gitCommit() << "\"}";
   return o.str();
 }
 
@@ -89,11 +126,6 @@ std::string compareHalfBox(CapsuleBenchConfig cfg, int rounds) {
     whole_share.push_back(whole.overhead_fraction);
     half_share.push_back(half.overhead_fraction);
   }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  };
   o.precision(4);
   o << "{\"summary\": \"half box against whole box\", \"rounds\": " << rounds
     << ", \"half_over_whole_fluid_step_median\": " << median(fluid_ratio)

@@ -19,6 +19,8 @@ struct CapsuleBenchConfig {
   // With `half`, the box is the half y >= centre of `box` with a symmetry
   // face at its low y face and the capsules centred on it (numerics.symmetry).
   bool half = false;
+  // In the half box: the capsules computed by halves (run::CapsuleFlowParams::mirror_meshes).
+  bool mirror = true;
 };
 
 struct CapsuleBenchResult {
@@ -37,5 +39,11 @@ CapsuleBenchResult runCapsuleBench(const CapsuleBenchConfig& cfg);
 // then a summary line with the medians of the half/whole fluid-step and
 // whole-step ratios.
 std::string compareHalfBox(CapsuleBenchConfig cfg, int rounds);
+
+// In the half box, the whole meshes against the meshes by halves, alternately
+// in one run: every round's two results as JSON lines, then a summary line
+// with the medians of the coupling shares and of the mirrored/whole coupling
+// and coupled-step ratios.
+std::string compareMirror(CapsuleBenchConfig cfg, int rounds);
 
 }  // namespace softpair::perf

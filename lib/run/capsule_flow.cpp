@@ -52,6 +52,37 @@ CapsuleFlow::CapsuleFlow(std::unique_ptr<lattice::Fluid> fluid, std::vector<memb
         externalForce_[c][v] = membrane::Vec3(F[0], F[1], F[2]) * (area[v] / total);
     }
   }
+  kept_.resize(capsules_.size());
+  fold_.resize(capsules_.size());
+  if (params_.mirror_meshes) {
+    const auto& b = fluid_->box();
+    for (std::size_t c = 0; c < capsules_.size(); ++c) {
+      auto& cap = capsules_[c];
+      const auto& x = cap.positions();
+      membrane::Vec3 lo = x[0], hi = x[0];
+      for (const auto& p : x) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      const double tol = 1e-9 * std::max(1.0, (hi - lo).maxCoeff());
+      for (int a = 0; a < 3 && !cap.mirror(); ++a)
+        for (int side = boundary::Low; side <= boundary::High && !cap.mirror(); ++side) {
+          if (b.kind(a, side) != boundary::FaceKind::Symmetry) continue;
+          const double plane = side == boundary::Low ? -0.5 : double(b.nodes[a]) - 0.5;
+          if (std::fabs(0.5 * (lo[a] + hi[a]) - plane) > tol) continue;
+          cap.setMirror(membrane::findMirror(x, cap.restMesh().faces, cap.edges(), a, plane,
+                                             side == boundary::Low ? 1 : -1, tol));
+        }
+      if (const auto* m = cap.mirror()) {
+        m->symmetrise(cap.positions());
+        for (int v = 0; v < cap.numVertices(); ++v)
+          if (m->kept[v]) {
+            kept_[c].push_back(v);
+            fold_[c].push_back(m->vertexTwin[v] != v);
+          }
+      }
+    }
+  }
   energies_.resize(capsules_.size());
   meanVelocity_.assign(capsules_.size(), coupling::Vec3{0, 0, 0});
   forces_.resize(capsules_.size());
@@ -85,6 +116,7 @@ void CapsuleFlow::setPositions(const std::vector<std::vector<membrane::Vec3>>& x
   for (std::size_t c = 0; c < x.size(); ++c) {
     if (x[c].size() != capsules_[c].positions().size()) throw std::invalid_argument("setPositions: mesh size mismatch");
     capsules_[c].positions() = x[c];
+    if (const auto* m = capsules_[c].mirror()) m->symmetrise(capsules_[c].positions());
   }
 }
 
@@ -174,8 +206,12 @@ void CapsuleFlow::step() {
 #pragma omp parallel for schedule(static, 1)
   for (long c = 0; c < nc; ++c) {
     const auto& x = capsules_[c].positions();
-    std::vector<coupling::Vec3> pts(x.size()), fs(x.size());
-    for (std::size_t v = 0; v < x.size(); ++v) {
+    // A mirrored capsule couples at its kept vertices only.
+    const bool half = mirrored(std::size_t(c));
+    const std::size_t np = half ? kept_[c].size() : x.size();
+    std::vector<coupling::Vec3> pts(np), fs(np);
+    for (std::size_t p = 0; p < np; ++p) {
+      const std::size_t v = half ? std::size_t(kept_[c][p]) : p;
       const auto& f = forces_[c][v];
       if (!std::isfinite(f[0]) || !std::isfinite(f[1]) || !std::isfinite(f[2])) {
         if (failure[c].empty())
@@ -183,13 +219,13 @@ void CapsuleFlow::step() {
                        " at step " + std::to_string(time());
         continue;
       }
-      pts[v] = {x[v][0], x[v][1], x[v][2]};
-      fs[v] = {f[0], f[1], f[2]};
+      pts[p] = {x[v][0], x[v][1], x[v][2]};
+      fs[p] = {f[0], f[1], f[2]};
     }
     if (!failure[c].empty()) continue;
     // The stencils at X(t) serve the interpolation after the fluid step too.
     ib_.stencils(pts, stencils_[c]);
-    written_[c] = ib_.spreadToBuffer(stencils_[c], fs, spreadBuffers_[c], dropped[c]);
+    written_[c] = ib_.spreadToBuffer(stencils_[c], fs, spreadBuffers_[c], dropped[c], half ? &fold_[c] : nullptr);
   }
   for (const auto& msg : failure)
     if (!msg.empty()) throw SimulationFailure(msg);
@@ -211,8 +247,10 @@ void CapsuleFlow::step() {
     auto& x = capsules_[c].positions();
     std::vector<coupling::Vec3> vel;
     ib_.interpolate(*fluid_, stencils_[c], vel, interpScratch_[c]);  // at X(t), as spread
-    for (std::size_t v = 0; v < x.size(); ++v) {
-      const auto& u = vel[v];
+    const bool half = mirrored(std::size_t(c));
+    for (std::size_t p = 0; p < vel.size(); ++p) {
+      const std::size_t v = half ? std::size_t(kept_[c][p]) : p;
+      const auto& u = vel[p];
       const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
       if (!(speed <= params_.max_vertex_step)) {
         if (failure[c].empty())
@@ -235,9 +273,20 @@ void CapsuleFlow::step() {
       }
     }
     coupling::Vec3 mean{0, 0, 0};
-    for (const auto& u : vel)
-      for (int a = 0; a < 3; ++a) mean[a] += u[a];
-    for (int a = 0; a < 3; ++a) mean[a] /= double(vel.size());
+    for (std::size_t p = 0; p < vel.size(); ++p)
+      for (int a = 0; a < 3; ++a) mean[a] += vel[p][a];
+    if (half) {
+      // The twins' velocities are the mirror images: their normal components
+      // cancel, the others count twice.
+      const auto* m = capsules_[c].mirror();
+      m->symmetrise(x);
+      coupling::Vec3 twins{0, 0, 0};
+      for (std::size_t p = 0; p < vel.size(); ++p)
+        if (fold_[c][p])
+          for (int a = 0; a < 3; ++a) twins[a] += a == m->axis ? -vel[p][a] : vel[p][a];
+      for (int a = 0; a < 3; ++a) mean[a] += twins[a];
+    }
+    for (int a = 0; a < 3; ++a) mean[a] /= double(x.size());
     meanVelocity_[c] = mean;
   };
   if (nc == 1) {

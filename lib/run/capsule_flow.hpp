@@ -47,6 +47,13 @@ struct CapsuleFlowParams {
   // the total momentum then stays zero, the frame of the periodic-array drag
   // laws (Hasimoto 1959, Sangani & Acrivos 1982). The constructor checks it.
   std::vector<coupling::Vec3> capsule_force;
+  // On a symmetry face of the box, a capsule whose mesh is mirror-symmetric
+  // about the face's plane is computed by halves (membrane/mirror.hpp): half
+  // the elements, and spread and interpolation at the kept half's vertices
+  // only (the spread folds their shares beyond the plane onto the image
+  // nodes). Round-off apart, the same as the whole mesh; off, for the
+  // benchmark's comparison.
+  bool mirror_meshes = true;
 };
 
 // The uniform fluid force density that balances the capsules' external forces
@@ -75,6 +82,8 @@ class CapsuleFlow {
   const std::vector<coupling::Vec3>& meanVelocity() const { return meanVelocity_; }
   // Membrane energies of the last step's forces, per capsule.
   const std::vector<membrane::CapsuleEnergies>& energies() const { return energies_; }
+  // Capsules computed by halves on a symmetry plane (mirror_meshes).
+  bool mirrored(std::size_t c) const { return capsules_[c].mirror() != nullptr; }
   // Force spread beyond walls in the last step (should stay zero).
   const coupling::Vec3& droppedForce() const { return dropped_; }
 
@@ -103,6 +112,10 @@ class CapsuleFlow {
   std::vector<coupling::ImmersedBoundary::Scratch> interpScratch_;  // per capsule
   std::vector<coupling::Stencils> stencils_;  // per capsule: this step's stencils at X(t)
   bool field_clean_ = false;                // the whole field has been cleared once
+  // Per mirrored capsule: its kept vertices (the coupling's points) and
+  // whether each is off the plane (its spread folds; membrane/mirror.hpp).
+  std::vector<std::vector<int>> kept_;
+  std::vector<std::vector<char>> fold_;
   // scratch
   std::vector<std::vector<membrane::Vec3>> forces_;
   std::vector<coupling::Vec3> points_, pointForces_, velocities_;

@@ -149,6 +149,10 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   for (int a = 0; a < 3; ++a) file.setAttribute(std::string("nodes_") + "xyz"[a], double(d.nodes[a]));
   // The nodes simulated (half of y with numerics.symmetry), for the cost.
   for (int a = 0; a < 3; ++a) file.setAttribute(std::string("lattice_") + "xyz"[a], double(d.lattice[a]));
+  // How many capsules went by halves on a symmetry plane (capsule_flow.hpp, mirror_meshes).
+  double by_halves = 0;
+  for (std::size_t c = 0; c < flow.capsules().size(); ++c) by_halves += flow.mirrored(c);
+  file.setAttribute("capsules_by_halves", by_halves);
   // Until it ends, a run reads as interrupted: a kill -9 leaves a resumable state.
   file.setAttribute("status", std::string("interrupted"));
   // CSV copies: chosen when the run starts; a resume keeps the choice.

@@ -223,6 +223,57 @@ TEST_P(PerKernel, HalfBoxWithSymmetryFaceEqualsFullBox) {
   }
 }
 
+// A mirrored mesh spreads its kept half only (run/capsule_flow, mirror_meshes):
+// each kept point off the plane folds its shares beyond the plane onto the
+// image nodes, mirrored; a point on the plane is its own twin and does not.
+// The field equals the whole mesh's spread (every point, shares beyond the
+// plane dropped) to FP64 round-off, for each kernel.
+TEST_P(PerKernel, FoldedSpreadOfTheKeptHalfEqualsTheWholeMesh) {
+  boundary::Box half = boundary::ductBox(9, 6, 10);
+  half.setFace(1, boundary::Low, boundary::FaceKind::Symmetry);
+  std::vector<Vec3> pts_all, F_all, pts_kept, F_kept;
+  std::vector<char> fold;
+  for (int k = 0; k < 30; ++k) {
+    const double d = k % 5 == 0 ? 0.0 : 0.05 + 0.13 * k;  // some on the plane
+    const Vec3 p{1.0 + 0.27 * k, -0.5 + d, 4.6 + 1.8 * std::sin(0.9 * k)};
+    const Vec3 f{1e-3 * std::sin(1.0 * k), d == 0 ? 0.0 : 2e-3 * std::cos(0.4 * k), -5e-4};
+    pts_kept.push_back(p);
+    F_kept.push_back(f);
+    fold.push_back(d > 0);
+    pts_all.push_back(p);
+    F_all.push_back(f);
+    if (d > 0) {
+      pts_all.push_back({p[0], -0.5 - d, p[2]});
+      F_all.push_back({f[0], -f[1], f[2]});
+    }
+  }
+  auto a = withForceField(half), b = withForceField(half);
+  for (auto* fl : {a.get(), b.get()}) fl->initialise([](long, long, long, double& rho, Vec3& u) { rho = 1; u = {0, 0, 0}; });
+  ImmersedBoundary ib(half, GetParam());
+  Stencils sa, sb;
+  ib.stencils(pts_all, sa);
+  ib.stencils(pts_kept, sb);
+  std::vector<Vec3> buf_a, buf_b;
+  Vec3 da{0, 0, 0}, db{0, 0, 0};
+  const NodeBox na = ib.spreadToBuffer(sa, F_all, buf_a, da);
+  const NodeBox nb = ib.spreadToBuffer(sb, F_kept, buf_b, db, &fold);
+  a->addForceBox(na.lo, na.size, buf_a);
+  b->addForceBox(nb.lo, nb.size, buf_b);
+  double largest = 0;
+  for (long z = 0; z < 10; ++z)
+    for (long y = 0; y < 6; ++y)
+      for (long x = 0; x < 9; ++x) {
+        const auto ua = a->velocity(x, y, z), ub = b->velocity(x, y, z);  // u = F/2 at rest
+        for (int d = 0; d < 3; ++d) {
+          EXPECT_NEAR(ub[d], ua[d], 1e-18) << x << " " << y << " " << z << " axis " << d;
+          largest = std::max(largest, std::fabs(ua[d]));
+        }
+      }
+  EXPECT_GT(largest, 1e-5);
+  std::vector<char> wrong(fold.size() + 1, 0);
+  EXPECT_THROW(ib.spreadToBuffer(sb, F_kept, buf_b, db, &wrong), std::invalid_argument);
+}
+
 TEST(ImmersedBoundary, SymmetryFaceNarrowerThanTheKernelIsRefused) {
   EXPECT_THROW(axisStencil(Kernel::FourPoint, -1.2, 1, boundary::FaceKind::Symmetry, boundary::FaceKind::BounceBack),
                std::runtime_error);

@@ -1,6 +1,6 @@
 # Membrane unit tests: tests/membrane/<unit>_test.cpp tests lib/membrane/<unit>.
 include(GoogleTest)
-foreach(unit mesh elasticity bending volume repulsion capsule)
+foreach(unit mesh elasticity bending volume repulsion capsule mirror)
   add_executable(membrane_${unit}_test ${unit}_test.cpp)
   target_link_libraries(membrane_${unit}_test PRIVATE softpair_membrane GTest::gtest GTest::gtest_main)
   target_compile_options(membrane_${unit}_test PRIVATE ${SOFTPAIR_FLAGS})

@@ -89,6 +89,49 @@ TEST(CapsuleFlow, SameBitsForOneAndTwoThreads) {
   EXPECT_EQ(0, std::memcmp(out[0].data(), out[1].data(), out[0].size() * sizeof(double)));
 }
 
+// In a half box, a capsule pair centred on the symmetry plane goes by halves
+// (mirror_meshes): the same trajectory as with whole meshes to FP64 round-off
+// after 200 steps of a pressure-driven duct flow, with exactly symmetric
+// positions; a capsule off the plane stays whole.
+TEST(CapsuleFlow, MeshesByHalvesFollowTheWholeMeshes) {
+  std::vector<membrane::Vec3> x[2];
+  for (int mirror = 0; mirror <= 1; ++mirror) {
+    boundary::Box box = boundary::ductBox(40, 10, 20);
+    box.setFace(1, boundary::Low, boundary::FaceKind::Symmetry);
+    lattice::FluidParams fp;
+    fp.force_field = true;
+    fp.body_force = {2e-6, 0, 0};
+    auto fluid = lattice::Fluid::create(box, fp);
+    fluid->initialise([](long, long, long, double& rho, lattice::Vec3& u) { rho = 1; u = {0, 0, 0}; });
+    std::vector<membrane::Capsule> caps;
+    caps.push_back(sphere(3.5, {10.0, -0.5, 8.0}, 2e-3));
+    caps.push_back(sphere(3.5, {19.5, -0.5, 11.0}, 2e-3));
+    caps.push_back(sphere(2.0, {31.0, 4.0, 9.5}, 2e-3));  // off the plane: whole
+    run::CapsuleFlowParams p;
+    p.repulsion = membrane::defaultRepulsion(1e-3, 2e-3);
+    p.mirror_meshes = mirror;
+    run::CapsuleFlow flow(std::move(fluid), std::move(caps), p);
+    EXPECT_EQ(flow.mirrored(0), bool(mirror));
+    EXPECT_EQ(flow.mirrored(1), bool(mirror));
+    EXPECT_FALSE(flow.mirrored(2));
+    flow.run(200);
+    for (const auto& c : flow.capsules()) x[mirror].insert(x[mirror].end(), c.positions().begin(), c.positions().end());
+    if (mirror) {
+      const auto* m = flow.capsules()[0].mirror();
+      const auto& y = flow.capsules()[0].positions();
+      for (int v = 0; v < flow.capsules()[0].numVertices(); ++v)
+        if (!m->kept[v]) EXPECT_EQ(y[v], m->reflect(y[m->vertexTwin[v]]));
+        else if (m->vertexTwin[v] == v) EXPECT_EQ(y[v][1], -0.5);
+    }
+  }
+  ASSERT_EQ(x[0].size(), x[1].size());
+  double err = 0, mean_x = 0;
+  for (std::size_t i = 0; i < x[0].size(); ++i) err = std::max(err, (x[1][i] - x[0][i]).cwiseAbs().maxCoeff());
+  for (int v = 0; v < 642; ++v) mean_x += x[0][v][0] / 642;
+  EXPECT_GT(mean_x - 10.0, 1e-3);  // the flow carried the capsule along
+  EXPECT_LE(err, 1e-11);  // lattice units: round-off of positions ~10-40
+}
+
 TEST(CapsuleFlow, RefusesAFluidWithoutForceField) {
   std::vector<membrane::Capsule> caps;
   caps.push_back(sphere(3, {6, 6, 6}, 1e-3));

@@ -3,6 +3,7 @@
 # rectangular duct, run in the whole box and in its half y >= 0 with a
 # symmetry face (numerics.symmetry = "y"), FP64. The capsules' series must
 # agree to round-off: centroids, deformation, area and volume to 1e-9
+# (the half box computes the capsules by halves, the full box whole)
 # (in units of a; FP64 round-off grown over 300 steps stays far below).
 # usage: half_box.sh path/to/softpair
 set -u
@@ -45,6 +46,10 @@ derived = half.attrs["derived"]
 derived = derived.decode() if isinstance(derived, bytes) else str(derived)
 if "half of y >= 0" not in derived:
     print("FAIL: the half-box run does not say it ran the half box"); sys.exit(1)
+# Both capsules sit on the plane as icospheres: they go by halves there, and
+# stay whole in the full box (capsule_flow.hpp, mirror_meshes).
+if float(half.attrs["capsules_by_halves"]) != 2 or float(full.attrs["capsules_by_halves"]) != 0:
+    print("FAIL: capsules by halves: half box", half.attrs["capsules_by_halves"], "full box", full.attrs["capsules_by_halves"]); sys.exit(1)
 worst = 0.0
 for k in (0, 1):
     a, b = full[f"series/capsule{k}"], half[f"series/capsule{k}"]
