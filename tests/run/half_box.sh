@@ -3,8 +3,8 @@
 # rectangular duct, run in the whole box and in its half y >= 0 with a
 # symmetry face (numerics.symmetry = "y"), FP64. The capsules' series must
 # agree to round-off: centroids, deformation, area and volume to 1e-9
-# (the half box computes the capsules by halves, the full box whole)
-# (in units of a; FP64 round-off grown over 300 steps stays far below).
+# (in units of a; FP64 round-off grown over 300 steps stays far below). The
+# half box computes the capsules by halves, the full box whole.
 # usage: half_box.sh path/to/softpair
 set -u
 sp="$1"
