@@ -4,11 +4,11 @@
 //   quick: a = 5, 1280 faces, Re_c = 10, 150 t_ad per run (~1 min each):
 //     symmetry (a capsule released on a diagonal / a face axis stays on it)
 //     and the La trend's early sign (a soft capsule moves inward faster);
-//   full: released on the diagonal, to lateral equilibrium, La = 5 and 100 at
-//     a = 5 and 6: the stiff capsule settles farther from the centre (Schaaf
-//     & Stark 2017, paper §3.2) and each equilibrium moves by less than a
-//     stated amount between the two resolutions; released off the diagonal,
-//     the capsule turns towards it.
+//   full: on the diagonal, La = 5 and 100: from a common start the soft
+//     capsule moves inwards and the stiff one outwards (Schaaf & Stark 2017,
+//     paper §3.2); each radial equilibrium bracketed from both sides at a = 5
+//     and 6, and its shift between the two; released off the diagonal, the
+//     capsule turns towards it.
 // See README.md here for each case's reference, tolerance and measured numbers.
 #include <algorithm>
 #include <cmath>
@@ -125,59 +125,81 @@ Report runDuctMigrationRung(bool quick) {
                              T, std::hypot(0.4, 0.2))});
   } else {
     // Equilibria on the diagonal, where the paper (§3.2) and Schaaf & Stark
-    // (2017) put them at Re_c = 10: released on it, a capsule stays on it by
+    // (2017) put them at Re_c = 10. Released on it, a capsule stays on it by
     // symmetry and only migrates radially, which settles in hundreds of t_ad;
-    // reached from off the line, the slow circumferential drift along the
-    // heteroclinic orbit needs about 10^4 t_ad (Fig. 4 README), too long for
-    // a rung. So the rung splits the claim: the radial equilibrium on the
-    // diagonal (La trend, resolution), and the drift's direction off it.
-    // Starts near each La's radius at the Fig. 4 default tier (r = 0.36w and
-    // 0.55w at a = 6), so that the stop rule ends the runs early.
+    // from off the line, the slow circumferential drift along the heteroclinic
+    // orbit needs about 10^4 t_ad (Fig. 4 README), too long for a rung. So the
+    // claim is tested in parts: (1) from one common start the soft capsule
+    // moves inwards and the stiff one outwards, so r_eq(5) < r0 < r_eq(100)
+    // (radial migration on the line is one-dimensional: it runs monotonically
+    // to the nearest equilibrium); (2) each radial equilibrium, bracketed by a
+    // start inside and one outside it, both run to the stop rule; (3) its
+    // convergence between a = 5 and 6; (4) off the line, the capsule turns
+    // towards the diagonal.
+    const double r_common = 0.46, T_common = 100;  // w, t_ad
+    const double d = 1 / std::sqrt(2.0);
+    const Migration soft0 = migrate(tmp / "common_soft", "5", 5, r_common * d, r_common * d, false, T_common);
+    const Migration stiff0 = migrate(tmp / "common_stiff", "5", 100, r_common * d, r_common * d, false, T_common);
+    auto r_end = [](const Migration& m) { return std::hypot(m.t.y.back(), m.t.z.back()); };
+    const std::string common = fmt("released on the diagonal at r0 = %.2fw, %.0f t_ad (a = 5, ", r_common, T_common) + setup;
+    rep.cases.push_back({"soft_moves_inwards_from_common_start_w", soft0.failure.empty() ? r_end(soft0) - r_common : NAN, 0.0,
+                         "paper section 3.2 / Schaaf & Stark (2017): r_eq grows with La; La = 5 " + common +
+                             "); error = r(end) - r0",
+                         fmt("r = %.4fw after %.0f t_ad; ", r_end(soft0), T_common) + where(soft0)});
+    rep.cases.push_back({"stiff_moves_outwards_from_common_start_w", stiff0.failure.empty() ? r_common - r_end(stiff0) : NAN,
+                         0.0, "the same, La = 100 " + common + "); error = r0 - r(end)",
+                         fmt("r = %.4fw after %.0f t_ad; ", r_end(stiff0), T_common) + where(stiff0)});
+    // Brackets 0.03w either side of the Fig. 4 default tier's radii (0.355w
+    // and 0.575w), at most 2000 t_ad each.
     const std::vector<std::string> res = {"5", "6"};
-    const double start_soft = 0.25, start_stiff = 0.40;  // y = z, / w
-    const double cap = 2000;                              // t_ad, at most
-    std::vector<Migration> soft, stiff;
-    for (const auto& a : res) {
-      soft.push_back(migrate(tmp / ("soft_a" + a), a, 5, start_soft, start_soft, true, cap));
-      stiff.push_back(migrate(tmp / ("stiff_a" + a), a, 100, start_stiff, start_stiff, true, cap));
-    }
-    for (std::size_t k = 0; k < res.size(); ++k) {
-      const bool ok = soft[k].eq.reached && stiff[k].eq.reached;
-      rep.cases.push_back({"stiff_settles_farther_a" + res[k], ok ? soft[k].eq.r - stiff[k].eq.r : NAN, 0.0,
-                           "paper section 3.2 / Schaaf & Stark (2017): r_eq grows with La; La = 5 against La = 100 on "
-                           "the diagonal (a = " + res[k] + ", " + setup + "); error = r_eq(5) - r_eq(100)",
-                           "La = 5: " + equilibrium(soft[k]) + "; La = 100: " + equilibrium(stiff[k])});
-    }
-    for (const auto* set : {&soft, &stiff}) {
-      const auto& m = *set;
-      const bool ok = m[0].eq.reached && m[1].eq.reached;
-      const double shift = ok ? std::hypot(m[1].eq.y - m[0].eq.y, m[1].eq.z - m[0].eq.z) : NAN;
-      const char* la = set == &soft ? "5" : "100";
-      rep.cases.push_back({std::string("equilibrium_a5_vs_a6_la") + la + "_w", shift, 0.02,
-                           std::string("own convergence: the equilibrium on the diagonal at a = 5 against a = 6 (La = ") +
-                               la + ", " + setup + "); tolerance 0.02w, the symmetry-line tolerance Fig. 4 is judged by",
-                           "a = 5: " + equilibrium(m[0]) + "; a = 6: " + equilibrium(m[1])});
-    }
-    // The drift off the line: released at the a = 5 equilibrium radius but
-    // 15 degrees off the diagonal, the capsule must turn towards it. The
-    // icosphere's own asymmetry about the diagonal moves a capsule 6e-5 w in
-    // 150 t_ad (quick case), about 0.01 degrees at these radii: any drift
-    // well above that is the flow's.
+    const std::vector<double> las = {5, 100}, r_guess = {0.355, 0.575};
+    const double half_bracket = 0.03, cap = 2000;
+    double mid[2][2], width[2][2];  // [la][a]
+    std::string detail[2][2];
+    for (std::size_t l = 0; l < las.size(); ++l)
+      for (std::size_t k = 0; k < res.size(); ++k) {
+        const double r_in = r_guess[l] - half_bracket, r_out = r_guess[l] + half_bracket;
+        const Migration in = migrate(tmp / fmt("in_la%g_a%s", las[l], res[k].c_str()), res[k], las[l], r_in * d, r_in * d, true, cap);
+        const Migration out = migrate(tmp / fmt("out_la%g_a%s", las[l], res[k].c_str()), res[k], las[l], r_out * d, r_out * d, true, cap);
+        const bool ok = in.eq.reached && out.eq.reached;
+        mid[l][k] = ok ? 0.5 * (in.eq.r + out.eq.r) : NAN;
+        width[l][k] = ok ? out.eq.r - in.eq.r : NAN;
+        detail[l][k] = fmt("from r = %.3fw: ", r_in) + equilibrium(in) + fmt("; from r = %.3fw: ", r_out) + equilibrium(out);
+        rep.cases.push_back({fmt("diagonal_bracket_la%g_a%s_w", las[l], res[k].c_str()), ok ? std::fabs(width[l][k]) : NAN, 0.02,
+                             fmt("the radial equilibrium on the diagonal approached from both sides (La = %g, a = %s, ",
+                                 las[l], res[k].c_str()) + setup +
+                                 "): the two stops (lateral speed <= 2e-5 w/t_ad over 100 t_ad, the Fig. 4 rule) must "
+                                 "agree within 0.02w, the tolerance Fig. 4 is judged by; error = |r_out - r_in|",
+                             detail[l][k]});
+      }
+    for (std::size_t k = 0; k < res.size(); ++k)
+      rep.cases.push_back({"stiff_settles_farther_a" + res[k], mid[0][k] - mid[1][k], 0.0,
+                           "paper section 3.2 / Schaaf & Stark (2017): r_eq grows with La; the bracketed equilibria on "
+                           "the diagonal, La = 5 against La = 100 (a = " + res[k] + "); error = r_eq(5) - r_eq(100)",
+                           fmt("r_eq(5) = %.4fw, r_eq(100) = %.4fw (bracket midpoints)", mid[0][k], mid[1][k])});
+    for (std::size_t l = 0; l < las.size(); ++l)
+      rep.cases.push_back({fmt("equilibrium_a5_vs_a6_la%g_w", las[l]), std::fabs(mid[l][1] - mid[l][0]), 0.02,
+                           fmt("own convergence: the bracketed equilibrium on the diagonal at a = 5 against a = 6 (La = %g, ",
+                               las[l]) + setup + "); tolerance 0.02w, the symmetry-line tolerance Fig. 4 is judged by",
+                           fmt("a = 5: r_eq = %.4fw (bracket %.4fw), a = 6: r_eq = %.4fw (bracket %.4fw)", mid[l][0],
+                               width[l][0], mid[l][1], width[l][1])});
+    // Off the line: released at the a = 5 equilibrium radius but 15 degrees
+    // off the diagonal, the capsule must turn towards it. The icosphere's own
+    // asymmetry about the diagonal moves a capsule 6e-5 w in 150 t_ad (quick
+    // case), about 0.01 degrees at these radii.
     const double T_drift = 300, theta0 = 30;  // t_ad; degrees from the face axis
-    for (const auto* set : {&soft, &stiff}) {
-      const Migration& on = (*set)[0];
-      const double r0 = on.eq.reached ? on.eq.r : std::hypot(on.t.y.back(), on.t.z.back());
-      const double la = set == &soft ? 5 : 100;
+    for (std::size_t l = 0; l < las.size(); ++l) {
+      const double r0 = std::isfinite(mid[l][0]) ? mid[l][0] : r_guess[l];
       const double th0 = theta0 * M_PI / 180;
-      const Migration off = migrate(tmp / fmt("drift_la%g", la), "5", la, r0 * std::cos(th0), r0 * std::sin(th0), false,
-                                    T_drift);
+      const Migration off = migrate(tmp / fmt("drift_la%g", las[l]), "5", las[l], r0 * std::cos(th0), r0 * std::sin(th0),
+                                    false, T_drift);
       const double theta_end = std::atan2(off.t.z.back(), off.t.y.back()) * 180 / M_PI;
       const double turn = theta_end - theta0;  // > 0: towards the diagonal (45 degrees)
-      rep.cases.push_back({fmt("drift_towards_diagonal_la%g_deg", la), off.failure.empty() ? -turn : NAN, 0.0,
+      rep.cases.push_back({fmt("drift_towards_diagonal_la%g_deg", las[l]), off.failure.empty() ? -turn : NAN, 0.0,
                            fmt("paper section 3.2: at Re_c = 10 the equilibria lie on the diagonals (Schaaf & Stark "
                                "2017); released %.0f degrees from the face axis at r = %.4fw (the a = 5 equilibrium), "
                                "the capsule turns towards 45 degrees over %.0f t_ad (a = 5, La = %g, ",
-                               theta0, r0, T_drift, la) + setup + "); error = -(turn in degrees)",
+                               theta0, r0, T_drift, las[l]) + setup + "); error = -(turn in degrees)",
                            fmt("angle %.3f -> %.3f degrees (turn %+.3f), r %.4f -> %.4fw; ", theta0, theta_end, turn, r0,
                                std::hypot(off.t.y.back(), off.t.z.back())) + where(off)});
     }
