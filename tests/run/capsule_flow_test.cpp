@@ -92,10 +92,13 @@ TEST(CapsuleFlow, SameBitsForOneAndTwoThreads) {
 // In a half box, a capsule pair centred on the symmetry plane goes by halves
 // (mirror_meshes): the same trajectory as with whole meshes to FP64 round-off
 // after 200 steps of a pressure-driven duct flow, with exactly symmetric
-// positions; a capsule off the plane stays whole.
+// positions, and the same bits on 1 and 2 threads; a capsule off the plane
+// stays whole.
 TEST(CapsuleFlow, MeshesByHalvesFollowTheWholeMeshes) {
-  std::vector<membrane::Vec3> x[2];
-  for (int mirror = 0; mirror <= 1; ++mirror) {
+  std::vector<membrane::Vec3> x[3];
+  for (int run = 0; run <= 2; ++run) {
+    const int mirror = run > 0;
+    omp_set_num_threads(run == 2 ? 1 : 2);
     boundary::Box box = boundary::ductBox(40, 10, 20);
     box.setFace(1, boundary::Low, boundary::FaceKind::Symmetry);
     lattice::FluidParams fp;
@@ -115,7 +118,7 @@ TEST(CapsuleFlow, MeshesByHalvesFollowTheWholeMeshes) {
     EXPECT_EQ(flow.mirrored(1), bool(mirror));
     EXPECT_FALSE(flow.mirrored(2));
     flow.run(200);
-    for (const auto& c : flow.capsules()) x[mirror].insert(x[mirror].end(), c.positions().begin(), c.positions().end());
+    for (const auto& c : flow.capsules()) x[run].insert(x[run].end(), c.positions().begin(), c.positions().end());
     if (mirror) {
       const auto* m = flow.capsules()[0].mirror();
       const auto& y = flow.capsules()[0].positions();
@@ -124,7 +127,10 @@ TEST(CapsuleFlow, MeshesByHalvesFollowTheWholeMeshes) {
         else if (m->vertexTwin[v] == v) EXPECT_EQ(y[v][1], -0.5);
     }
   }
+  omp_set_num_threads(2);
   ASSERT_EQ(x[0].size(), x[1].size());
+  ASSERT_EQ(x[1].size(), x[2].size());
+  EXPECT_EQ(0, std::memcmp(x[1].data(), x[2].data(), x[1].size() * sizeof(membrane::Vec3)));
   double err = 0, mean_x = 0;
   for (std::size_t i = 0; i < x[0].size(); ++i) err = std::max(err, (x[1][i] - x[0][i]).cwiseAbs().maxCoeff());
   for (int v = 0; v < 642; ++v) mean_x += x[0][v][0] / 642;
