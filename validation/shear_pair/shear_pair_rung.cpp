@@ -29,14 +29,16 @@ Report runShearPairRung(bool quick) {
   namespace fs = std::filesystem;
   const std::string scene_file = std::string(SOFTPAIR_SOURCE_DIR) + "/reproductions/fig02/scenes/pair_shear.toml";
   const std::string a = quick ? "4.8" : "6.4";
-  // Strain 16: both outcomes are decided by then at these resolutions (closest
-  // approach at gamma_dot t ~ 6 reversing, ~ 12 passing; see README).
+  // Long enough for both outcomes to be decided: the closest approach comes
+  // at gamma_dot t ~ 6-8 reversing, ~ 12 passing at Re_p = 0.125 but 17-18
+  // at Re_p = 0.375 (a = 6.4, reproductions/fig02/README.md), whose pass
+  // (dx changing sign) the full rung must see: strain 16 quick, 24 full.
   const std::vector<double> re_p = quick ? std::vector<double>{0.125, 0.75} : std::vector<double>{0.375, 0.575};
   const fs::path tmp = fs::temp_directory_path() / ("softpair_shear_pair_" + std::to_string(::getpid()));
   fs::remove_all(tmp);
   for (double re : re_p) {
     std::vector<std::string> overrides = {"numerics.a=" + a, "capsule.0.faces=1280", "capsule.1.faces=1280",
-                                          "run.strain=16.0", "flow.Re_p=" + fmt("%g", re)};
+                                          std::string("run.strain=") + (quick ? "16.0" : "24.0"), "flow.Re_p=" + fmt("%g", re)};
     const scene::Scene s = scene::loadScene(scene_file, overrides);
     const scene::Derived d = scene::derive(s);
     const std::string dir = (tmp / fmt("re%g", re)).string();
