@@ -7,7 +7,7 @@
 #     before the limit makes softpair checkpoint, the task requeues and resumes;
 #   - the series equal a local sweep's bit for bit;
 #   - `make fig4` afterwards runs nothing.
-# usage: slurm.sh SOURCE_DIR BUILD_DIR. About 3 minutes.
+# usage: slurm.sh SOURCE_DIR BUILD_DIR. About 5 minutes.
 set -u
 src=$(cd "$1" && pwd)
 build=$(cd "$2" && pwd)
@@ -87,7 +87,8 @@ check "local sweep of the two runs" '[ $? -eq 0 ]'
 local_s=$(($(date +%s) - t0))
 
 # One minute, warned 58 s before: slurmctld looks at time limits every 30 s,
-# so the warning comes 2-32 s into each try, before a run of the smoke tier ends.
+# so the warning comes 2-32 s into each try, before a run of the smoke tier
+# (about a minute on one thread) ends.
 make -s -C "$src" fig4 BUILD="$build" SCHEDULER=slurm RES=smoke OUT="$work/slurm" ONLY="$rows" \
   SLURM_TIME=1 SLURM_SIGNAL=58 THREADS=1 > "$work/submit.out" 2> "$work/submit.err"
 check "make fig4 SCHEDULER=slurm submits" '[ $? -eq 0 ] && grep -q "submitted 2 runs as Slurm job array" "$work/submit.err"'
@@ -107,8 +108,9 @@ done
 logs=$(ls "$work"/slurm/slurm/"${job}"_*.log 2> /dev/null)
 check "each task was warned, checkpointed and requeued, then resumed" \
   '[ "$(grep -l "requeued" $logs | wc -l)" = 2 ] && [ "$(grep -l "restart [1-9]" $logs | wc -l)" = 2 ]'
-check "the resumed runs resumed from their checkpoints" \
-  'for r in ${rows//,/ }; do grep -q "interrupted at step" "$work/slurm/$r/log.txt" || exit 1; done'
+resumed=1
+for r in ${rows//,/ }; do grep -q "interrupted at step" "$work/slurm/$r/log.txt" || resumed=0; done
+check "the resumed runs resumed from their checkpoints" '[ $resumed = 1 ]'
 check "every task ended with exit status 0" '[ "$(grep -l "exit status 0" $logs | wc -l)" = 2 ]'
 
 make -s -C "$src" fig4 BUILD="$build" RES=smoke OUT="$work/slurm" ONLY="$rows" > /dev/null 2> "$work/after.err"
