@@ -37,6 +37,11 @@ class ReportError(Exception):
 
 # --- values from summaries -------------------------------------------------
 
+
+def _cell(text):
+    """A table cell: a '|' in the text (|z0 - z_eq|) would end the cell."""
+    return str(text).replace("|", "\\|")
+
 def _select(node, part, where):
     """One path step: key, key[N], key[*], key[field=value]."""
     m = re.fullmatch(r"([A-Za-z0-9_]*)((?:\[[^\]]*\])*)", part)
@@ -257,7 +262,7 @@ def build(spec_path):
         if claims:
             sec.append("\n| claim | paper | ours | verdict |\n|---|---|---|---|")
             for cl in claims:
-                sec.append(f"| {cl[0]} | {cl[1]} | {cl[2]} | {cl[3]} |")
+                sec.append("| " + " | ".join(_cell(x) for x in cl[:4]) + " |")
         sections[fid] = "\n".join(sec) + "\n"
     counts = {}
     for r in rows:
@@ -266,7 +271,7 @@ def build(spec_path):
     for fid, claim, paper, ours, verdict, tier in rows:
         link = next(f"[{f['id']}]({os.path.relpath(os.path.join(ROOT, f['readme']), HERE)})"
                     for f in spec["figure"] if f["id"] == fid)
-        table.append(f"| {link} | {claim} | {paper} | {ours} | {tier} | **{verdict}** |")
+        table.append(f"| {link} | {_cell(claim)} | {_cell(paper)} | {_cell(ours)} | {_cell(tier)} | **{verdict}** |")
     tally = ", ".join(f"{n} {v}" for v, n in sorted(counts.items()))
     with open(os.path.join(HERE, spec.get("template", "report.md.in"))) as f:
         text = f.read()
