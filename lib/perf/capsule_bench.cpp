@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 #include <vector>
 #include <stdexcept>
 
@@ -80,24 +81,39 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 double coupling(const CapsuleBenchResult& x) { return x.membrane_ms + x.spread_ms + x.interpolate_ms; }
+double step(const CapsuleBenchResult& x) { return x.fluid_ms + coupling(x); }
+
+// `rounds` times: configuration a, then b (so that the host's drifting
+// bandwidth hits both), each result as a JSON line into o; the pairs in order.
+template <class SetA, class SetB>
+std::vector<std::pair<CapsuleBenchResult, CapsuleBenchResult>> alternate(CapsuleBenchConfig cfg, int rounds, SetA set_a,
+                                                                         SetB set_b, std::ostringstream& o) {
+  if (rounds < 1) throw std::invalid_argument("--repetitions must be >= 1");
+  std::vector<std::pair<CapsuleBenchResult, CapsuleBenchResult>> out;
+  for (int r = 0; r < rounds; ++r) {
+    set_a(cfg);
+    const auto a = runCapsuleBench(cfg);
+    o << a.toJson(cfg) << "\n";
+    set_b(cfg);
+    const auto b = runCapsuleBench(cfg);
+    o << b.toJson(cfg) << "\n";
+    out.emplace_back(a, b);
+  }
+  return out;
+}
 }  // namespace
 
 std::string compareMirror(CapsuleBenchConfig cfg, int rounds) {
-  if (rounds < 1) throw std::invalid_argument("--repetitions must be >= 1");
-  cfg.half = true;
   std::ostringstream o;
+  const auto runs = alternate(
+      cfg, rounds, [](CapsuleBenchConfig& c) { c.half = true, c.mirror = false; },
+      [](CapsuleBenchConfig& c) { c.half = true, c.mirror = true; }, o);
   std::vector<double> whole_share, mirror_share, coupling_ratio, step_ratio;
-  for (int r = 0; r < rounds; ++r) {
-    cfg.mirror = false;
-    const auto whole = runCapsuleBench(cfg);
-    o << whole.toJson(cfg) << "\n";
-    cfg.mirror = true;
-    const auto mirrored = runCapsuleBench(cfg);
-    o << mirrored.toJson(cfg) << "\n";
+  for (const auto& [whole, mirrored] : runs) {
     whole_share.push_back(whole.overhead_fraction);
     mirror_share.push_back(mirrored.overhead_fraction);
     coupling_ratio.push_back(coupling(mirrored) / coupling(whole));
-    step_ratio.push_back((mirrored.fluid_ms + coupling(mirrored)) / (whole.fluid_ms + coupling(whole)));
+    step_ratio.push_back(step(mirrored) / step(whole));
   }
   o.precision(4);
   o << "{\"summary\": \"half box: meshes by halves against whole meshes\", \"rounds\": " << rounds
@@ -110,17 +126,11 @@ std::string compareMirror(CapsuleBenchConfig cfg, int rounds) {
 }
 
 std::string compareHalfBox(CapsuleBenchConfig cfg, int rounds) {
-  if (rounds < 1) throw std::invalid_argument("--repetitions must be >= 1");
   std::ostringstream o;
+  const auto runs = alternate(
+      cfg, rounds, [](CapsuleBenchConfig& c) { c.half = false; }, [](CapsuleBenchConfig& c) { c.half = true; }, o);
   std::vector<double> fluid_ratio, step_ratio, whole_share, half_share;
-  for (int r = 0; r < rounds; ++r) {
-    cfg.half = false;
-    const auto whole = runCapsuleBench(cfg);
-    o << whole.toJson(cfg) << "\n";
-    cfg.half = true;
-    const auto half = runCapsuleBench(cfg);
-    o << half.toJson(cfg) << "\n";
-    auto step = [](const CapsuleBenchResult& x) { return x.fluid_ms + x.membrane_ms + x.spread_ms + x.interpolate_ms; };
+  for (const auto& [whole, half] : runs) {
     fluid_ratio.push_back(half.fluid_ms / whole.fluid_ms);
     step_ratio.push_back(step(half) / step(whole));
     whole_share.push_back(whole.overhead_fraction);

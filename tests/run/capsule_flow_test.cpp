@@ -122,9 +122,13 @@ TEST(CapsuleFlow, MeshesByHalvesFollowTheWholeMeshes) {
     if (mirror) {
       const auto* m = flow.capsules()[0].mirror();
       const auto& y = flow.capsules()[0].positions();
-      for (int v = 0; v < flow.capsules()[0].numVertices(); ++v)
-        if (!m->kept[v]) EXPECT_EQ(y[v], m->reflect(y[m->vertexTwin[v]]));
-        else if (m->vertexTwin[v] == v) EXPECT_EQ(y[v][1], -0.5);
+      for (int v = 0; v < flow.capsules()[0].numVertices(); ++v) {
+        if (!m->kept[v]) {
+          EXPECT_EQ(y[v], m->reflect(y[m->vertexTwin[v]]));
+        } else if (m->vertexTwin[v] == v) {
+          EXPECT_EQ(y[v][1], -0.5);
+        }
+      }
     }
   }
   omp_set_num_threads(2);
