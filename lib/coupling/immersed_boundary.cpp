@@ -26,8 +26,13 @@ AxisStencil axisStencil(Kernel k, double position, long nodes, FaceKind low, Fac
   const bool periodic = low == FaceKind::Periodic;
   AxisStencil s;
   const double R = supportRadius(k);
-  const long first = long(std::floor(position - R)) + 1;  // phi(r) = 0 at |r| = R
-  const long last = long(std::floor(position + R));
+  // The nodes in (position - R, position + R]: always 2R of them (phi(r) = 0
+  // at |r| = R). `last` follows from `first`, not from floor(position + R):
+  // position - R and position + R round apart where they cross a power of two
+  // (7.5 - 1 ulp: 6 - 1 ulp is exact, 9 - 1 ulp rounds to 9), which would give
+  // 2R + 1 nodes, one past the weights and the arrays.
+  const long first = long(std::floor(position - R)) + 1;
+  const long last = first + long(2 * R) - 1;
   // Periodic: one division for the first node, the others follow it (positions
   // may be unwrapped by many periods).
   long idx = periodic ? ((first % nodes) + nodes) % nodes : first;

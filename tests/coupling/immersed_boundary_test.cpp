@@ -306,3 +306,33 @@ TEST(ImmersedBoundary, ThreePointStencilIsPhi3) {
 }
 
 }  // namespace
+
+namespace softpair::coupling {
+namespace {
+
+// Positions one ulp from a half-integer or integer where position - R and
+// position + R fall in different binades (7.5 - 1 ulp: 6 - 1 ulp is exact,
+// 9 - 1 ulp rounds to 9) once gave 2R + 1 nodes: the 3-point stencil then read
+// a weight past its three, the 4-point one wrote past its arrays (a capsule
+// "moved 80 lattice spacings in one step", now and then). Every such stencil
+// has at most 2R nodes, each within R of the point, weights summing to 1.
+TEST(AxisStencil, PositionsNextToBinadeEdgesGiveAtMostTwoRNodes) {
+  for (Kernel k : {Kernel::TwoPoint, Kernel::ThreePoint, Kernel::FourPoint}) {
+    const double R = supportRadius(k);
+    for (int m = -8; m <= 80; ++m)
+      for (double c : {double(m), m + 0.5})
+        for (double x : {std::nextafter(c, -1e9), c, std::nextafter(c, 1e9)}) {
+          const AxisStencil s = axisStencil(k, x, 128, true);
+          ASSERT_LE(s.count, int(2 * R)) << "kernel R " << R << " at " << x;
+          double sum = 0;
+          for (int n = 0; n < s.count; ++n) {
+            EXPECT_LT(std::fabs(double(s.raw[n]) - x), R + 1e-12) << x;
+            sum += s.weight[n];
+          }
+          EXPECT_NEAR(sum, 1.0, 1e-14) << "kernel R " << R << " at " << x;
+        }
+  }
+}
+
+}  // namespace
+}  // namespace softpair::coupling
