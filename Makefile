@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py munge slurmctld slurmd slurm-client
 
-.PHONY: all deps build test validate demo bench clean paper fig2-speed fig4-stability fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
+.PHONY: all deps build test validate demo bench clean paper fig2-speed fig4-stability fig12-critical fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
 
 all: build
 
@@ -84,6 +84,10 @@ fig7-convergence: build
 # The Re_c = 100 stability map of the Fig. 4 scene (reproductions/fig04/README.md).
 fig4-stability: build
 	$(BUILD)/softpair sweep reproductions/fig04/stability.toml -j $(JOBS)
+
+# The single capsule's critical La from growth rates at the centreline (reproductions/fig12/critical_la.toml).
+fig12-critical: build
+	$(BUILD)/softpair sweep reproductions/fig12/critical_la.toml $(SWEEP_ARGS)
 
 # The speed-accuracy study of the Fig. 2 scene (timed runs, one at a time, all threads).
 fig2-speed: build

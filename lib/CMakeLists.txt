@@ -5,6 +5,8 @@ add_library(softpair_lib STATIC
   boundary/box.cpp
   coupling/immersed_boundary.cpp
   coupling/kernels.cpp
+  analysis/critical.cpp
+  analysis/critical_summary.cpp
   analysis/curve.cpp
   analysis/duct_flow.cpp
   analysis/duct_migration_summary.cpp

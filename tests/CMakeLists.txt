@@ -7,6 +7,7 @@ function(softpair_test name)
 endfunction()
 
 softpair_test(analysis_curve_test analysis/curve_test.cpp)
+softpair_test(analysis_critical_test analysis/critical_test.cpp)
 softpair_test(analysis_shear_pair_test analysis/shear_pair_test.cpp)
 softpair_test(analysis_migration_test analysis/migration_test.cpp)
 softpair_test(analysis_pair_trajectory_test analysis/pair_trajectory_test.cpp)

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "analysis/critical_summary.hpp"
 #include "analysis/duct_migration_summary.hpp"
 #include "analysis/duct_pair_summary.hpp"
 #include "analysis/pair_dynamics_summary.hpp"
@@ -65,7 +66,7 @@ commands:
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
-  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair|pair-dynamics|pair-outlines --out DIR RUN_DIR...
+  analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair|pair-dynamics|pair-outlines|critical-la --out DIR RUN_DIR...
              (pair-dynamics: --vary La|z0|dx0, the parameter the figure varies)
              [--reference CSV --reference-run NAME --reference-strain-max S]
              (duct-migration: --reference-run NAME adds errors against that run)
@@ -338,7 +339,7 @@ int analyse(cli::Args& a) {
   const std::string vary = a.text("vary", "La");
   auto args = a.positionals();
   a.finish();
-  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration, duct-pair, pair-dynamics or pair-outlines");
+  if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration, duct-pair, pair-dynamics, pair-outlines or critical-la");
   const std::string kind = args.front();
   args.erase(args.begin());
   if (out.empty()) throw std::invalid_argument("analyse " + kind + " needs --out DIR");
@@ -393,6 +394,14 @@ int analyse(cli::Args& a) {
                 s.pairs, s.stable, s.singles, s.failed, out.c_str());
     return 0;
   }
+  if (kind == "critical-la") {
+    const auto s = analysis::summariseCriticalLa(runs);
+    io::writeTextAtomically(out + "/summary.json", s.json);
+    io::writeTextAtomically(out + "/rates.dat", s.table);
+    std::printf("critical-la: %d runs fitted, %d failed; rate zero at La = %.3g +- %.2g%s -> %s/summary.json, rates.dat\n",
+                s.fitted, s.failed, s.zero.value, s.zero.err, s.zero.bracketed ? "" : " (NOT BRACKETED)", out.c_str());
+    return 0;
+  }
   if (kind == "speed-accuracy") {
     if (ref.run.empty()) throw std::invalid_argument("analyse speed-accuracy needs --reference-run NAME");
     const auto s = analysis::summariseSpeedAccuracy(runs, ref.run, ref);
@@ -401,7 +410,7 @@ int analyse(cli::Args& a) {
     std::printf("speed-accuracy: %zu runs -> %s/speed_accuracy.json, speed_accuracy.dat\n", runs.size(), out.c_str());
     return 0;
   }
-  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy, duct-migration, duct-pair, pair-dynamics or pair-outlines)");
+  throw std::invalid_argument("analyse: unknown kind '" + kind + "' (shear-pair, speed-accuracy, duct-migration, duct-pair, pair-dynamics, pair-outlines or critical-la)");
 }
 
 }  // namespace

@@ -1,0 +1,97 @@
+#include "analysis/critical.hpp"
+
+#include <gsl/gsl_fit.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace softpair::analysis {
+
+GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max) {
+  if (t.size() != z.size()) throw std::invalid_argument("lateralGrowthRate: t and z differ in length");
+  if (!(z_max > 0)) throw std::invalid_argument("lateralGrowthRate: z_max must be > 0");
+  std::vector<double> tt, lz;
+  int sign = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < t_from) continue;
+    if (std::fabs(z[i]) > z_max) {
+      if (tt.empty()) continue;  // not yet inside (a run released farther out)
+      break;                     // left it (growing towards an off-centre equilibrium)
+    }
+    if (z[i] == 0 || !std::isfinite(z[i]))
+      throw std::runtime_error("lateralGrowthRate: z is " + std::to_string(z[i]) + " at t = " + std::to_string(t[i]));
+    const int s = z[i] > 0 ? 1 : -1;
+    if (sign != 0 && s != sign)
+      throw std::runtime_error("lateralGrowthRate: z crosses the centre at t = " + std::to_string(t[i]) +
+                               " (an oscillation, not an exponential)");
+    sign = s;
+    tt.push_back(t[i]);
+    lz.push_back(std::log(std::fabs(z[i])));
+  }
+  if (tt.size() < 4)
+    throw std::runtime_error("lateralGrowthRate: " + std::to_string(tt.size()) + " points with t >= " + std::to_string(t_from) +
+                             " and |z| <= " + std::to_string(z_max) + ", need 4");
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(tt.data(), 1, lz.data(), 1, tt.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  GrowthRate g;
+  g.rate = c1;
+  g.rate_err = std::sqrt(cov11);
+  g.t_from = tt.front();
+  g.t_to = tt.back();
+  g.points = int(tt.size());
+  return g;
+}
+
+RateZero rateZero(const std::vector<double>& p, const std::vector<double>& rate, const std::vector<double>& err,
+                  int per_side) {
+  const std::size_t n = p.size();
+  if (rate.size() != n || err.size() != n) throw std::invalid_argument("rateZero: p, rate and err differ in length");
+  if (per_side < 1) throw std::invalid_argument("rateZero: per_side must be >= 1");
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  RateZero z;
+  // Bracketed: every negative rate lies below every positive one.
+  long last_neg = -1, first_pos = -1;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rate[order[k]] < 0) last_neg = long(k);
+    if (rate[order[k]] > 0 && first_pos < 0) first_pos = long(k);
+  }
+  z.bracketed = last_neg >= 0 && first_pos >= 0 && last_neg < first_pos;
+  std::vector<std::size_t> use;
+  if (z.bracketed) {
+    z.below = p[order[std::size_t(last_neg)]];
+    z.above = p[order[std::size_t(first_pos)]];
+    for (long k = std::max(0L, last_neg - per_side + 1); k <= last_neg; ++k) use.push_back(order[std::size_t(k)]);
+    for (long k = first_pos; k < std::min(long(n), first_pos + per_side); ++k) use.push_back(order[std::size_t(k)]);
+  } else {
+    use = order;
+  }
+  std::vector<double> x, y, w;
+  for (std::size_t i : use) {
+    if (!(err[i] > 0)) throw std::invalid_argument("rateZero: every error must be > 0");
+    x.push_back(p[i]);
+    y.push_back(rate[i]);
+    w.push_back(1.0 / (err[i] * err[i]));
+  }
+  if (x.size() < 2 || *std::max_element(x.begin(), x.end()) == *std::min_element(x.begin(), x.end()))
+    throw std::invalid_argument("rateZero: needs two points with distinct parameters");
+  double c0, c1, cov00, cov01, cov11, chisq;
+  gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &chisq);
+  if (!(c1 != 0)) throw std::runtime_error("rateZero: the rate does not change with the parameter");
+  if (x.size() > 2) {
+    const double s = chisq / double(x.size() - 2);
+    if (s > 1) cov00 *= s, cov01 *= s, cov11 *= s;
+  }
+  z.value = -c0 / c1;
+  // root r = -c0/c1: dr/dc0 = -1/c1, dr/dc1 = c0/c1² = -r/c1
+  const double var = (cov00 + 2 * z.value * cov01 + z.value * z.value * cov11) / (c1 * c1);
+  z.err = std::sqrt(std::max(0.0, var));
+  z.points = int(x.size());
+  return z;
+}
+
+}  // namespace softpair::analysis

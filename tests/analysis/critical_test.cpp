@@ -1,0 +1,99 @@
+// The critical-La analysis (lib/analysis/critical.hpp) on synthetic series
+// with known answers.
+#include "analysis/critical.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+using namespace softpair::analysis;
+
+namespace {
+
+// z = z0 exp(λ t) sampled every 2 t_ad, after a transient that decays as
+// exp(-t/10) (the release: left out by t_from).
+void series(double z0, double lambda, double t_end, std::vector<double>& t, std::vector<double>& z, double noise = 0) {
+  t.clear(), z.clear();
+  for (int i = 0; 2.0 * i <= t_end; ++i) {
+    const double ti = 2.0 * i;
+    t.push_back(ti);
+    const double wobble = noise * std::sin(1.7 * i);  // deterministic scatter, relative
+    z.push_back(z0 * std::exp(lambda * ti) * (1 + wobble) + 0.3 * z0 * std::exp(-ti / 10));
+  }
+}
+
+TEST(LateralGrowthRate, RecoversDecayAndGrowthRates) {
+  std::vector<double> t, z;
+  for (double lambda : {-0.004, -0.0005, 0.0003, 0.002}) {
+    series(0.02, lambda, 600, t, z);
+    const GrowthRate g = lateralGrowthRate(t, z, 100, 0.05);  // transient e^-10 of z0 by t = 100
+    EXPECT_NEAR(g.rate, lambda, 2e-6) << lambda;
+    EXPECT_LT(g.rate_err, 1e-6);
+    EXPECT_EQ(g.t_from, 100);
+  }
+  // A negative side is the mirror image.
+  series(-0.02, -0.003, 600, t, z);
+  EXPECT_NEAR(lateralGrowthRate(t, z, 100, 0.05).rate, -0.003, 2e-6);
+}
+
+TEST(LateralGrowthRate, StopsAtTheLinearRegimeAndReportsScatter) {
+  std::vector<double> t, z;
+  series(0.02, 0.004, 600, t, z);  // |z| passes 0.05 at t = ln(2.5)/0.004 = 229
+  const GrowthRate g = lateralGrowthRate(t, z, 100, 0.05);
+  EXPECT_LE(g.t_to, 230);
+  EXPECT_GT(g.t_to, 220);
+  EXPECT_NEAR(g.rate, 0.004, 1e-5);
+  series(0.2, -0.004, 1200, t, z);  // released at 0.2: enters |z| <= 0.05 at t = ln(4)/0.004 = 347
+  const GrowthRate in = lateralGrowthRate(t, z, 100, 0.05);
+  EXPECT_GT(in.t_from, 340);
+  EXPECT_LT(in.t_from, 352);
+  EXPECT_NEAR(in.rate, -0.004, 1e-6);
+  series(0.02, -0.002, 600, t, z, 0.01);  // 1 % scatter: a standard error that shows it
+  const GrowthRate n = lateralGrowthRate(t, z, 100, 0.05);
+  EXPECT_NEAR(n.rate, -0.002, 5 * n.rate_err);
+  EXPECT_GT(n.rate_err, 1e-6);
+}
+
+TEST(LateralGrowthRate, RefusesOscillationsAndShortWindows) {
+  std::vector<double> t, z;
+  for (int i = 0; i < 200; ++i) t.push_back(2.0 * i), z.push_back(0.02 * std::cos(0.05 * i));
+  EXPECT_THROW(lateralGrowthRate(t, z, 0, 0.05), std::runtime_error);  // crosses the centre
+  series(0.04, 0.01, 600, t, z);
+  EXPECT_THROW(lateralGrowthRate(t, z, 100, 0.05), std::runtime_error);  // beyond z_max within 2 outputs
+  EXPECT_THROW(lateralGrowthRate(t, z, 1000, 0.05), std::runtime_error);  // nothing after t_from
+  EXPECT_THROW(lateralGrowthRate({0, 1}, {0.1}, 0, 0.05), std::invalid_argument);
+}
+
+// λ(La) = 0.0005 (La - 21.3): the root from a line through two runs either
+// side, with an error that follows from the rates' errors.
+TEST(RateZero, FindsTheRootInsideTheBracket) {
+  const std::vector<double> la = {15, 17, 18, 20, 22, 25, 36};
+  std::vector<double> rate, err;
+  for (double L : la) rate.push_back(0.0005 * (L - 21.3)), err.push_back(1e-5);
+  const RateZero z = rateZero(la, rate, err);
+  EXPECT_TRUE(z.bracketed);
+  EXPECT_EQ(z.below, 20);
+  EXPECT_EQ(z.above, 22);
+  EXPECT_EQ(z.points, 4);  // 18, 20 | 22, 25
+  EXPECT_NEAR(z.value, 21.3, 1e-9);
+  // Error: the root moves by δλ / slope for an error δλ at the bracket: 1e-5 / 5e-4 = 0.02.
+  EXPECT_GT(z.err, 0.005);
+  EXPECT_LT(z.err, 0.03);
+  // A curved λ(La) (quadratic far away) is fitted only near the bracket.
+  for (std::size_t i = 0; i < la.size(); ++i) rate[i] = 0.0005 * (la[i] - 21.3) + 2e-5 * std::pow(la[i] - 21.3, 2) * (la[i] > 30);
+  EXPECT_NEAR(rateZero(la, rate, err).value, 21.3, 1e-9);
+}
+
+TEST(RateZero, FlagsAnExtrapolationAndAMixedOrder) {
+  const std::vector<double> la = {15, 17, 18}, err = {1e-5, 1e-5, 1e-5};
+  const RateZero z = rateZero(la, {-0.003, -0.002, -0.0015}, err);
+  EXPECT_FALSE(z.bracketed);
+  EXPECT_NEAR(z.value, 21.0, 0.1);  // the straight line's zero, extrapolated: slope 0.0005, through (17, -0.002)
+  EXPECT_FALSE(rateZero({15, 17, 18}, {-0.001, 0.001, -0.001}, err).bracketed);  // not one sign change
+  EXPECT_THROW(rateZero({18, 18}, {-0.001, 0.001}, {1e-5, 1e-5}), std::invalid_argument);
+  EXPECT_THROW(rateZero({17, 18}, {-0.001, 0.001}, {0, 1e-5}), std::invalid_argument);
+}
+
+}  // namespace
