@@ -10,9 +10,11 @@
 
 namespace softpair::analysis {
 
-GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max) {
+GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
+                             double z_min) {
   if (t.size() != z.size()) throw std::invalid_argument("lateralGrowthRate: t and z differ in length");
-  if (!(z_max > 0)) throw std::invalid_argument("lateralGrowthRate: z_max must be > 0");
+  if (!(z_max > 0) || !(z_min >= 0) || !(z_min < z_max))
+    throw std::invalid_argument("lateralGrowthRate: needs 0 <= z_min < z_max");
   std::vector<double> tt, lz;
   int sign = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -21,6 +23,7 @@ GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<dou
       if (tt.empty()) continue;  // not yet inside (a run released farther out)
       break;                     // left it (growing towards an off-centre equilibrium)
     }
+    if (std::fabs(z[i]) < z_min) break;  // into the noise floor
     if (z[i] == 0 || !std::isfinite(z[i]))
       throw std::runtime_error("lateralGrowthRate: z is " + std::to_string(z[i]) + " at t = " + std::to_string(t[i]));
     const int s = z[i] > 0 ? 1 : -1;

@@ -20,10 +20,12 @@ struct GrowthRate {
 // λ from a straight-line fit of log|z| against t over the first stretch of
 // points with t >= t_from and |z| <= z_max (the linear regime: a run released
 // farther out enters it as it decays, a growing one leaves it as it nears an
-// off-centre equilibrium). Throws, naming the cause, with fewer than 4
+// off-centre equilibrium), ending where |z| falls below z_min (the noise
+// floor a run decays into). Throws, naming the cause, with fewer than 4
 // points in the window, or when z is 0 or changes sign inside it (an
 // oscillation through the centre is no exponential).
-GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max);
+GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
+                             double z_min = 0);
 
 struct RateZero {
   double value = 0, err = 0;  // the parameter where λ = 0, and its standard error

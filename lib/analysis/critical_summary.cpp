@@ -14,70 +14,130 @@ using io::jsonBool;
 using io::jsonNumber;
 using io::jsonString;
 
+namespace {
+
+struct Row {
+  const run::RunRecord* r;
+  bool pair;
+  double la, z0_h;  // z0: the single capsule's, or half the pair's lateral distance
+  GrowthRate g;
+  std::string note;  // why it has no rate (failed, no fit)
+};
+
+struct Zero {
+  RateZero z;
+  bool ok = false;
+  std::string why;
+};
+
+Zero zeroOf(const std::vector<Row>& rows, bool pair, int per_side) {
+  std::vector<double> la, rate, err;
+  for (const auto& row : rows)
+    if (row.pair == pair && row.note.empty()) la.push_back(row.la), rate.push_back(row.g.rate), err.push_back(row.g.rate_err);
+  Zero out;
+  try {
+    out.z = rateZero(la, rate, err, per_side);
+    out.ok = true;
+  } catch (const std::exception& e) {
+    out.why = e.what();
+  }
+  return out;
+}
+
+std::string zeroJson(const Zero& z) {
+  if (!z.ok) return "{\"note\": " + jsonString(z.why) + "}";
+  return "{\"value\": " + jsonNumber(z.z.value) + ", \"err\": " + jsonNumber(z.z.err) + ", \"bracketed\": " +
+         jsonBool(z.z.bracketed) + ", \"bracket\": [" + jsonNumber(z.z.below) + ", " + jsonNumber(z.z.above) +
+         "], \"points\": " + std::to_string(z.z.points) + "}";
+}
+
+std::string statementJson(const std::string& claim, double paper, const Zero& z, double within) {
+  std::ostringstream o;
+  o << "{\"claim\": " << jsonString(claim) << ", \"paper\": " << jsonString("about " + jsonNumber(paper));
+  if (z.ok && z.z.bracketed) {
+    char b[200];
+    std::snprintf(b, sizeof b, "%.2f ± %.2f (the growth rate's zero between La = %g and %g)", z.z.value, z.z.err, z.z.below,
+                  z.z.above);
+    o << ", \"ours\": " << jsonString(b) << ", \"agrees\": " << jsonBool(std::fabs(z.z.value - paper) <= within)
+      << ", \"evaluated\": true";
+  } else {
+    o << ", \"ours\": " << jsonString("not evaluated: " + (z.ok ? std::string("no sign change of the rate among the runs") : z.why))
+      << ", \"agrees\": false, \"evaluated\": false";
+  }
+  o << ", \"rule\": " << jsonString("|La_cr - " + jsonNumber(paper) + "| <= " + jsonNumber(within)) << "}";
+  return o.str();
+}
+
+}  // namespace
+
 CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, const CriticalLaOptions& opt) {
-  struct Row {
-    const run::RunRecord* r;
-    double la, z0_h;
-    GrowthRate g;
-    std::string note;  // why it has no rate (failed, no fit)
-  };
   std::vector<Row> rows;
   for (const auto& r : runs) {
-    if (r.scene.capsules.size() != 1)
-      throw std::invalid_argument("critical-la: run " + r.dir + " has " + std::to_string(r.scene.capsules.size()) +
-                                  " capsules, needs one");
+    const std::size_t nc = r.scene.capsules.size();
+    if (nc != 1 && nc != 2)
+      throw std::invalid_argument("critical-la: run " + r.dir + " has " + std::to_string(nc) + " capsules, needs one or two");
+    const bool pair = nc == 2;
     const double h = 0.5 * r.scene.box[2];  // lengths in a; the duct's half height
     const auto& t = run::seriesColumn(r, 0, "time");
-    const auto& za = run::seriesColumn(r, 0, "z");
-    std::vector<double> z(za.size());
-    for (std::size_t i = 0; i < za.size(); ++i) z[i] = za[i] / h;
+    const auto& z0 = run::seriesColumn(r, 0, "z");
+    // A pair on opposite sides: its antisymmetric lateral mode, half the distance.
+    std::vector<double> z(z0.size());
+    if (pair) {
+      const auto& z1 = run::seriesColumn(r, 1, "z");
+      if (z1.size() != z0.size()) throw std::runtime_error("critical-la: run " + r.dir + ": the capsules' series differ in length");
+      for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.5 * (z0[i] - z1[i]) / h;
+    } else {
+      for (std::size_t i = 0; i < z.size(); ++i) z[i] = z0[i] / h;
+    }
     std::ofstream dat(r.dir + "/lateral.dat");
-    dat << "# " << r.name << ": t/t_ad, z/h (single capsule)\n";
+    dat << "# " << r.name << ": t/t_ad, " << (pair ? "(z_lead - z_lag)/(2h) (pair)" : "z/h (single capsule)") << "\n";
     for (std::size_t i = 0; i < t.size(); ++i) dat << t[i] << " " << z[i] << "\n";
     if (!dat) throw std::runtime_error("cannot write " + r.dir + "/lateral.dat");
-    Row row{&r, r.scene.capsules[0].softness, r.scene.capsules[0].position[2] / h, {}, ""};
+    const auto& c = r.scene.capsules;
+    Row row{&r, pair, c[0].softness, (pair ? 0.5 * (c[0].position[2] - c[1].position[2]) : c[0].position[2]) / h, {}, ""};
+    if (pair && c[1].softness != c[0].softness)
+      throw std::invalid_argument("critical-la: run " + r.dir + ": the pair's capsules differ in La");
     if (!r.failure.empty()) {
       row.note = "failed: " + r.failure;
     } else {
       try {
-        row.g = lateralGrowthRate(t, z, opt.t_from, opt.z_max_h);
+        row.g = lateralGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_max_h, opt.z_min_h);
       } catch (const std::exception& e) {
         row.note = e.what();
       }
     }
     rows.push_back(row);
   }
-  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.la < b.la; });
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.pair != b.pair ? b.pair : a.la < b.la; });
   CriticalLaSummary s;
-  std::vector<double> la, rate, err;
   for (const auto& row : rows) {
-    if (!row.note.empty()) {
-      s.failed += row.note.rfind("failed", 0) == 0;
-      continue;
-    }
-    la.push_back(row.la), rate.push_back(row.g.rate), err.push_back(row.g.rate_err);
+    if (row.note.empty()) ++s.fitted;
+    else s.failed += row.note.rfind("failed", 0) == 0;
   }
-  s.fitted = int(la.size());
-  bool have_zero = false;
-  std::string why;
-  try {
-    s.zero = rateZero(la, rate, err, opt.per_side);
-    have_zero = true;
-  } catch (const std::exception& e) {
-    why = e.what();
-  }
+  const Zero single = zeroOf(rows, false, opt.per_side), pair = zeroOf(rows, true, opt.per_side);
+  s.zero = single.z, s.have_zero = single.ok;
+  s.zero_pair = pair.z, s.have_zero_pair = pair.ok;
   std::ostringstream o, tab;
-  tab << "# critical La: La, growth rate (1/t_ad), its standard error (one line per fitted run)\n";
-  for (std::size_t i = 0; i < la.size(); ++i) tab << la[i] << " " << rate[i] << " " << err[i] << "\n";
-  tab << "\n\n# the zero of the rate: La_cr, its standard error, bracket below, above\n";
-  if (have_zero) tab << s.zero.value << " " << s.zero.err << " " << s.zero.below << " " << s.zero.above << "\n";
-  o << "{\"what\": \"critical La of the single capsule: lateral growth rate of |z| released near the centreline\",\n"
-    << " \"options\": {\"t_from_t_ad\": " << jsonNumber(opt.t_from) << ", \"z_max_h\": " << jsonNumber(opt.z_max_h)
-    << ", \"per_side\": " << opt.per_side << "},\n \"runs\": [";
+  for (int kind = 0; kind < 2; ++kind) {
+    tab << "# critical La, " << (kind ? "pairs" : "single capsules")
+        << ": La, growth rate (1/t_ad), its standard error (one line per fitted run)\n";
+    for (const auto& row : rows)
+      if (row.pair == bool(kind) && row.note.empty()) tab << row.la << " " << row.g.rate << " " << row.g.rate_err << "\n";
+    tab << "\n\n";
+  }
+  for (int kind = 0; kind < 2; ++kind) {
+    const Zero& z = kind ? pair : single;
+    tab << "# the zero of the rate, " << (kind ? "pairs" : "single capsules") << ": La_cr, its standard error, bracket below, above\n";
+    if (z.ok) tab << z.z.value << " " << z.z.err << " " << z.z.below << " " << z.z.above << "\n";
+    tab << "\n\n";
+  }
+  o << "{\"what\": \"critical La: lateral growth rate near the centreline, of z (single capsule) or (z_lead - z_lag)/2 (pair)\",\n"
+    << " \"options\": {\"t_from_t_ad\": " << jsonNumber(opt.t_from) << ", \"t_from_pair_t_ad\": " << jsonNumber(opt.t_from_pair)
+    << ", \"z_max_h\": " << jsonNumber(opt.z_max_h) << ", \"z_min_h\": " << jsonNumber(opt.z_min_h) << ", \"per_side\": " << opt.per_side << "},\n \"runs\": [";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
-    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(row.r->name) << ", \"La\": " << jsonNumber(row.la)
-      << ", \"z0_h\": " << jsonNumber(row.z0_h) << ", \"status\": " << jsonString(row.r->status);
+    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(row.r->name) << ", \"kind\": " << jsonString(row.pair ? "pair" : "single")
+      << ", \"La\": " << jsonNumber(row.la) << ", \"z0_h\": " << jsonNumber(row.z0_h) << ", \"status\": " << jsonString(row.r->status);
     if (row.note.empty())
       o << ", \"rate_per_t_ad\": " << jsonNumber(row.g.rate) << ", \"rate_err\": " << jsonNumber(row.g.rate_err)
         << ", \"fit_t_ad\": [" << jsonNumber(row.g.t_from) << ", " << jsonNumber(row.g.t_to) << "], \"points\": " << row.g.points
@@ -86,27 +146,13 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
       o << ", \"note\": " << jsonString(row.note);
     o << ", " << run::provenanceJson(*row.r) << "}";
   }
-  o << "],\n \"critical_La\": ";
-  if (have_zero)
-    o << "{\"value\": " << jsonNumber(s.zero.value) << ", \"err\": " << jsonNumber(s.zero.err) << ", \"bracketed\": "
-      << jsonBool(s.zero.bracketed) << ", \"bracket\": [" << jsonNumber(s.zero.below) << ", " << jsonNumber(s.zero.above)
-      << "], \"points\": " << s.zero.points << "}";
-  else
-    o << "{\"note\": " << jsonString(why) << "}";
-  o << ",\n \"paper_statements\": [\n  {\"claim\": \"single-capsule critical La (centreline below, off-centre above)\", \"paper\": "
-    << jsonString("about " + jsonNumber(opt.paper_la_cr));
-  const bool evaluated = have_zero && s.zero.bracketed;
-  if (evaluated) {
-    char b[160];
-    std::snprintf(b, sizeof b, "%.2f ± %.2f (the growth rate's zero between La = %g and %g)", s.zero.value, s.zero.err,
-                  s.zero.below, s.zero.above);
-    o << ", \"ours\": " << jsonString(b) << ", \"agrees\": "
-      << jsonBool(std::fabs(s.zero.value - opt.paper_la_cr) <= opt.agree_within) << ", \"evaluated\": true";
-  } else {
-    o << ", \"ours\": " << jsonString("not evaluated: " + (have_zero ? std::string("no sign change of the rate among the runs") : why))
-      << ", \"agrees\": false, \"evaluated\": false";
-  }
-  o << ", \"rule\": " << jsonString("|La_cr - " + jsonNumber(opt.paper_la_cr) + "| <= " + jsonNumber(opt.agree_within)) << "}]}\n";
+  o << "],\n \"critical_La\": " << zeroJson(single) << ",\n \"critical_La_pair\": " << zeroJson(pair)
+    << ",\n \"paper_statements\": [\n  "
+    << statementJson("single-capsule critical La (centreline below, off-centre above), from growth rates", opt.paper_la_cr, single,
+                     opt.agree_within);
+  if (std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.pair; }))
+    o << ",\n  " << statementJson("pair critical La at chi = 0.4, from growth rates", opt.paper_la_cr_pair, pair, opt.agree_within);
+  o << "]}\n";
   s.json = o.str();
   s.table = tab.str();
   return s;

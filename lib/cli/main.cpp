@@ -398,8 +398,14 @@ int analyse(cli::Args& a) {
     const auto s = analysis::summariseCriticalLa(runs);
     io::writeTextAtomically(out + "/summary.json", s.json);
     io::writeTextAtomically(out + "/rates.dat", s.table);
-    std::printf("critical-la: %d runs fitted, %d failed; rate zero at La = %.3g +- %.2g%s -> %s/summary.json, rates.dat\n",
-                s.fitted, s.failed, s.zero.value, s.zero.err, s.zero.bracketed ? "" : " (NOT BRACKETED)", out.c_str());
+    auto zero = [](bool ok, const analysis::RateZero& z) {
+      char b[96];
+      if (!ok) return std::string("none");
+      std::snprintf(b, sizeof b, "La = %.3g +- %.2g%s", z.value, z.err, z.bracketed ? "" : " (NOT BRACKETED)");
+      return std::string(b);
+    };
+    std::printf("critical-la: %d runs fitted, %d failed; rate zero, single: %s; pairs: %s -> %s/summary.json, rates.dat\n",
+                s.fitted, s.failed, zero(s.have_zero, s.zero).c_str(), zero(s.have_zero_pair, s.zero_pair).c_str(), out.c_str());
     return 0;
   }
   if (kind == "speed-accuracy") {

@@ -50,6 +50,11 @@ TEST(LateralGrowthRate, StopsAtTheLinearRegimeAndReportsScatter) {
   EXPECT_GT(in.t_from, 340);
   EXPECT_LT(in.t_from, 352);
   EXPECT_NEAR(in.rate, -0.004, 1e-6);
+  series(0.02, -0.01, 600, t, z);  // decays below z_min = 0.002 at t = ln(10)/0.01 = 230: the window ends there
+  const GrowthRate floor = lateralGrowthRate(t, z, 100, 0.05, 0.002);
+  EXPECT_LE(floor.t_to, 232);
+  EXPECT_NEAR(floor.rate, -0.01, 1e-5);
+  EXPECT_THROW(lateralGrowthRate(t, z, 100, 0.05, 0.06), std::invalid_argument);
   series(0.02, -0.002, 600, t, z, 0.01);  // 1 % scatter: a standard error that shows it
   const GrowthRate n = lateralGrowthRate(t, z, 100, 0.05);
   EXPECT_NEAR(n.rate, -0.002, 5 * n.rate_err);
