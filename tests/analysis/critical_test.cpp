@@ -102,3 +102,78 @@ TEST(RateZero, FlagsAnExtrapolationAndAMixedOrder) {
 }
 
 }  // namespace
+
+// The summary over synthetic run records (lib/analysis/critical_summary.hpp):
+// single capsules with λ = 4.4e-4 (La - 21.5), pairs with λ = 8e-4 (La - 18.7)
+// on their half lateral distance, one failed run reported and left out.
+#include "analysis/critical_summary.hpp"
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+softpair::run::RunRecord rateRun(const fs::path& root, const std::string& name, double la, bool pair, double lambda) {
+  softpair::run::RunRecord r;
+  r.name = name;
+  r.dir = (root / name).string();
+  fs::create_directories(r.dir);
+  r.status = "finished";
+  r.scene.kind = softpair::scene::Kind::Duct;
+  r.scene.box = {35, 10, 5};  // h = 2.5a
+  r.scene.a = 8;
+  for (int c = 0; c < (pair ? 2 : 1); ++c) {
+    softpair::scene::CapsuleSpec s;
+    s.softness = la;
+    s.position = {pair ? (c ? -1.5 : 1.5) : 0.0, 0.0, c ? -0.05 : 0.05};
+    r.scene.capsules.push_back(s);
+    std::map<std::string, std::vector<double>> col;
+    for (double t = 0; t <= 800; t += 2) {
+      col["time"].push_back(t);
+      col["z"].push_back((c ? -0.05 : 0.05) * std::exp(lambda * t));
+    }
+    r.capsules.push_back(col);
+  }
+  return r;
+}
+
+double after(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) throw std::runtime_error("no " + key);
+  const auto v = json.find("\"value\": ", at);
+  return std::stod(json.substr(v + 9));
+}
+
+TEST(CriticalLaSummary, FindsTheZeroPerKindAndJudgesThePaper) {
+  const fs::path root = fs::temp_directory_path() / ("softpair_critical_" + std::to_string(::getpid()));
+  std::vector<softpair::run::RunRecord> runs;
+  for (double la : {18.0, 20.0, 21.0, 22.0, 23.0, 26.0})
+    runs.push_back(rateRun(root, "la" + std::to_string(int(la)), la, false, 4.4e-4 * (la - 21.5)));
+  for (double la : {17.0, 18.0, 19.0, 20.0})
+    runs.push_back(rateRun(root, "pair_la" + std::to_string(int(la)), la, true, 8e-4 * (la - 18.7)));
+  runs.push_back(rateRun(root, "la24", 24, false, 0.001));
+  runs.back().failure = "capsule 0: element 3 is inverted at step 100";
+  runs.back().status = "failed";
+  const auto s = summariseCriticalLa(runs);
+  fs::remove_all(root);
+  EXPECT_EQ(s.fitted, 10);
+  EXPECT_EQ(s.failed, 1);
+  ASSERT_TRUE(s.have_zero && s.have_zero_pair);
+  EXPECT_TRUE(s.zero.bracketed);
+  EXPECT_EQ(s.zero.below, 21);
+  EXPECT_EQ(s.zero.above, 22);
+  EXPECT_NEAR(s.zero.value, 21.5, 1e-3);  // exact exponentials: the rates to round-off
+  EXPECT_NEAR(s.zero_pair.value, 18.7, 1e-3);
+  EXPECT_NEAR(after(s.json, "critical_La"), 21.5, 1e-3);
+  EXPECT_NEAR(after(s.json, "critical_La_pair"), 18.7, 1e-3);
+  // 21.5 against 18 and 18.7 against 15: both more than 1 apart.
+  EXPECT_EQ(s.json.find("\"agrees\": true"), std::string::npos);
+  EXPECT_NE(s.json.find("\"note\": \"failed: capsule 0: element 3"), std::string::npos);
+  // rates.dat: one line per fitted run in its block.
+  EXPECT_NE(s.table.find("# critical La, pairs"), std::string::npos);
+  EXPECT_NE(s.table.find("\n19 0.00024"), std::string::npos) << s.table;
+}
+
+}  // namespace
