@@ -11,7 +11,7 @@
 namespace softpair::analysis {
 
 GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
-                             double z_min) {
+                             double z_min, double min_span) {
   if (t.size() != z.size()) throw std::invalid_argument("lateralGrowthRate: t and z differ in length");
   if (!(z_max > 0) || !(z_min >= 0) || !(z_min < z_max))
     throw std::invalid_argument("lateralGrowthRate: needs 0 <= z_min < z_max");
@@ -34,9 +34,18 @@ GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<dou
     tt.push_back(t[i]);
     lz.push_back(std::log(std::fabs(z[i])));
   }
+  // Past the window: back out of the noise floor on the other side is an
+  // oscillation too (a pair's lateral spiral crosses the floor on its way).
+  for (std::size_t i = 0; sign != 0 && i < t.size(); ++i)
+    if (t[i] > (tt.empty() ? t_from : tt.back()) && std::fabs(z[i]) >= std::max(z_min, 1e-300) && (z[i] > 0 ? 1 : -1) != sign)
+      throw std::runtime_error("lateralGrowthRate: z crosses the centre at t <= " + std::to_string(t[i]) +
+                               " (an oscillation, not an exponential)");
   if (tt.size() < 4)
     throw std::runtime_error("lateralGrowthRate: " + std::to_string(tt.size()) + " points with t >= " + std::to_string(t_from) +
                              " and |z| <= " + std::to_string(z_max) + ", need 4");
+  if (tt.back() - tt.front() < min_span)
+    throw std::runtime_error("lateralGrowthRate: the window spans " + std::to_string(tt.back() - tt.front()) + " < " +
+                             std::to_string(min_span) + " (from t = " + std::to_string(tt.front()) + ")");
   double c0, c1, cov00, cov01, cov11, sumsq;
   gsl_fit_linear(tt.data(), 1, lz.data(), 1, tt.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
   GrowthRate g;

@@ -22,10 +22,11 @@ struct GrowthRate {
 // farther out enters it as it decays, a growing one leaves it as it nears an
 // off-centre equilibrium), ending where |z| falls below z_min (the noise
 // floor a run decays into). Throws, naming the cause, with fewer than 4
-// points in the window, or when z is 0 or changes sign inside it (an
+// points in the window or a window shorter than min_span, or when z is 0 or
+// changes sign inside it or at any later point with |z| >= z_min (an
 // oscillation through the centre is no exponential).
 GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
-                             double z_min = 0);
+                             double z_min = 0, double min_span = 0);
 
 struct RateZero {
   double value = 0, err = 0;  // the parameter where λ = 0, and its standard error

@@ -40,6 +40,12 @@ Zero zeroOf(const std::vector<Row>& rows, bool pair, int per_side) {
     out.ok = true;
   } catch (const std::exception& e) {
     out.why = e.what();
+    int runs = 0, oscillating = 0;
+    for (const auto& row : rows)
+      if (row.pair == pair) ++runs, oscillating += row.note.find("crosses the centre") != std::string::npos;
+    if (oscillating > 0)
+      out.why = std::to_string(oscillating) + " of " + std::to_string(runs) +
+                " runs oscillate through the centre (no exponential; the envelope's rate needs runs of several periods)";
   }
   return out;
 }
@@ -101,7 +107,7 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
       row.note = "failed: " + r.failure;
     } else {
       try {
-        row.g = lateralGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_max_h, opt.z_min_h);
+        row.g = lateralGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_max_h, opt.z_min_h, opt.min_span);
       } catch (const std::exception& e) {
         row.note = e.what();
       }
@@ -133,7 +139,7 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
   }
   o << "{\"what\": \"critical La: lateral growth rate near the centreline, of z (single capsule) or (z_lead - z_lag)/2 (pair)\",\n"
     << " \"options\": {\"t_from_t_ad\": " << jsonNumber(opt.t_from) << ", \"t_from_pair_t_ad\": " << jsonNumber(opt.t_from_pair)
-    << ", \"z_max_h\": " << jsonNumber(opt.z_max_h) << ", \"z_min_h\": " << jsonNumber(opt.z_min_h) << ", \"per_side\": " << opt.per_side << "},\n \"runs\": [";
+    << ", \"z_max_h\": " << jsonNumber(opt.z_max_h) << ", \"z_min_h\": " << jsonNumber(opt.z_min_h) << ", \"min_span_t_ad\": " << jsonNumber(opt.min_span) << ", \"per_side\": " << opt.per_side << "},\n \"runs\": [";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(row.r->name) << ", \"kind\": " << jsonString(row.pair ? "pair" : "single")

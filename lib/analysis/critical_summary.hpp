@@ -19,6 +19,7 @@ struct CriticalLaOptions {
   double t_from_pair = 200;  // t_ad: a pair's axial attraction too (its first dx minimum at 60-170 t_ad in set A)
   double z_max_h = 0.05;  // h: the linear regime (below the off-centre equilibria of La <= 36, 0.17h at La = 36)
   double z_min_h = 0.002;  // h: the noise floor (set A's centreline pairs wander through zero at ~1e-3 h)
+  double min_span = 100;   // t_ad: a shorter window is no rate (a slow mode's e-folding takes 500 t_ad near La_cr)
   int per_side = 2;     // runs each side of the sign change in the root's fit
   double paper_la_cr = 18, paper_la_cr_pair = 15;  // the paper's values (§4.3)
   double agree_within = 1;  // agreement within the paper's own La spacing at the transition (17, 18)

@@ -19,7 +19,7 @@ do for [term in "pngcairo svg"] {
   if (ext eq "png") { set terminal pngcairo size 960,540 enhanced font ",11" } else { set terminal svg size 960,540 enhanced font "Helvetica,11" }
   set output "critical_la_a.".ext
   set title "Released near the centreline (z_0 = ±0.02h): |z|/h, single (solid) and pair half-distance (dashed) (tier ".res.")"
-  set xlabel "t / t_{ad}"; set ylabel "|z| / h"; set logscale y; set yrange [0.001:0.1]
+  set xlabel "t / t_{ad}"; set ylabel "|z| / h"; set logscale y; set xrange [*:*]; set yrange [0.001:0.1]
   if (words(singles) + words(pairs) == 0) { unset logscale y; set label 1 "no runs yet" at graph 0.5, 0.5 center; plot [0:1][0:1] 2 notitle; unset label 1 }
   else { plot for [i = 1:words(singles)] word(singles, i) using 1:(abs($2)) with lines lw 2 title label(word(singles, i)) noenhanced, \
               for [i = 1:words(pairs)] word(pairs, i) using 1:(abs($2)) with lines lw 2 dt 2 title label(word(pairs, i)) noenhanced, \
@@ -27,7 +27,7 @@ do for [term in "pngcairo svg"] {
   unset logscale y; set yrange [*:*]
   set output "critical_la_b.".ext
   set title "Lateral growth rate at the centreline (tier ".res.")"
-  set xlabel "La"; set ylabel "growth rate (1 / t_{ad})"
+  set xlabel "La"; set ylabel "growth rate (1 / t_{ad})"; set xrange [14:31]
   unset arrow; unset label
   set arrow 1 from 18, graph 0 to 18, graph 1 nohead dt 2 lc rgb "#365c8d"
   set arrow 2 from 15, graph 0 to 15, graph 1 nohead dt 2 lc rgb "#e5a000"

@@ -69,6 +69,16 @@ TEST(LateralGrowthRate, RefusesOscillationsAndShortWindows) {
   EXPECT_THROW(lateralGrowthRate(t, z, 100, 0.05), std::runtime_error);  // beyond z_max within 2 outputs
   EXPECT_THROW(lateralGrowthRate(t, z, 1000, 0.05), std::runtime_error);  // nothing after t_from
   EXPECT_THROW(lateralGrowthRate({0, 1}, {0.1}, 0, 0.05), std::invalid_argument);
+  // A slow spiral (a pair near the centreline): it decays through the noise
+  // floor and comes back out on the other side. The stretch before the floor
+  // is no rate, however many points it has.
+  t.clear(), z.clear();
+  for (int i = 0; i <= 400; ++i) t.push_back(2.0 * i), z.push_back(0.02 * std::exp(-0.002 * 2 * i) * std::cos(2 * M_PI * 2 * i / 1000));
+  EXPECT_THROW(lateralGrowthRate(t, z, 200, 0.05, 0.002), std::runtime_error);
+  // Too short a window: 0.02 e^{-0.01 t} leaves 0.002 at t = 230, 30 t_ad after t_from = 200.
+  series(0.02, -0.01, 600, t, z);
+  EXPECT_THROW(lateralGrowthRate(t, z, 200, 0.05, 0.002, 100), std::runtime_error);
+  EXPECT_NO_THROW(lateralGrowthRate(t, z, 100, 0.05, 0.002, 100));
 }
 
 // λ(La) = 0.0005 (La - 21.3): the root from a line through two runs either
