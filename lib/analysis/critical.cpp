@@ -1,5 +1,7 @@
 #include "analysis/critical.hpp"
 
+#include "analysis/oscillation.hpp"
+
 #include <gsl/gsl_fit.h>
 
 #include <algorithm>
@@ -46,6 +48,29 @@ GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<dou
   if (tt.back() - tt.front() < min_span)
     throw std::runtime_error("lateralGrowthRate: the window spans " + std::to_string(tt.back() - tt.front()) + " < " +
                              std::to_string(min_span) + " (from t = " + std::to_string(tt.front()) + ")");
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(tt.data(), 1, lz.data(), 1, tt.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  GrowthRate g;
+  g.rate = c1;
+  g.rate_err = std::sqrt(cov11);
+  g.t_from = tt.front();
+  g.t_to = tt.back();
+  g.points = int(tt.size());
+  return g;
+}
+
+GrowthRate envelopeGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double min_swing) {
+  if (t.size() != z.size()) throw std::invalid_argument("envelopeGrowthRate: t and z differ in length");
+  Curve c;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (c.x.empty() || t[i] > c.x.back()) c.x.push_back(t[i]), c.y.push_back(z[i]);
+  std::vector<double> tt, lz;
+  for (const auto& e : findExtrema(c, min_swing))
+    if (e.t >= t_from && e.y != 0 && e.t > c.x.front() && e.t < c.x.back())  // the series' ends are no extrema
+      tt.push_back(e.t), lz.push_back(std::log(std::fabs(e.y)));
+  if (tt.size() < 3)
+    throw std::runtime_error("envelopeGrowthRate: " + std::to_string(tt.size()) + " extrema with t >= " + std::to_string(t_from) +
+                             ", need 3");
   double c0, c1, cov00, cov01, cov11, sumsq;
   gsl_fit_linear(tt.data(), 1, lz.data(), 1, tt.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
   GrowthRate g;

@@ -28,6 +28,12 @@ struct GrowthRate {
 GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
                              double z_min = 0, double min_span = 0);
 
+// For a mode that oscillates through the centre (a pair's lateral spiral):
+// the growth rate of its envelope, a straight-line fit of log|z| at the
+// extrema (findExtrema, analysis/oscillation.hpp, swings of at least
+// min_swing) with t >= t_from. Throws with fewer than 3 such extrema.
+GrowthRate envelopeGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double min_swing);
+
 struct RateZero {
   double value = 0, err = 0;  // the parameter where λ = 0, and its standard error
   double below = 0, above = 0;  // bracket: the largest parameter with λ < 0 and the smallest with λ > 0 (if ordered so)

@@ -21,6 +21,7 @@ struct Row {
   bool pair;
   double la, z0_h;  // z0: the single capsule's, or half the pair's lateral distance
   GrowthRate g;
+  bool envelope = false;  // the rate of an oscillation's envelope (extrema), not of |z| itself
   std::string note;  // why it has no rate (failed, no fit)
 };
 
@@ -43,9 +44,10 @@ Zero zeroOf(const std::vector<Row>& rows, bool pair, int per_side) {
     int runs = 0, oscillating = 0;
     for (const auto& row : rows)
       if (row.pair == pair) ++runs, oscillating += row.note.find("crosses the centre") != std::string::npos;
+    // (a run whose envelope was fitted carries no note: these are the ones too short for one)
     if (oscillating > 0)
       out.why = std::to_string(oscillating) + " of " + std::to_string(runs) +
-                " runs oscillate through the centre (no exponential; the envelope's rate needs runs of several periods)";
+                " runs oscillate through the centre with too few extrema for the envelope's rate (runs of several periods)";
   }
   return out;
 }
@@ -110,6 +112,16 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
         row.g = lateralGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_max_h, opt.z_min_h, opt.min_span);
       } catch (const std::exception& e) {
         row.note = e.what();
+        // Through the centre and back: a spiral, whose envelope carries the rate.
+        if (row.note.find("crosses the centre") != std::string::npos) {
+          try {
+            row.g = envelopeGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_min_h);
+            row.envelope = true;
+            row.note.clear();
+          } catch (const std::exception& e2) {
+            row.note += "; " + std::string(e2.what());
+          }
+        }
       }
     }
     rows.push_back(row);
@@ -147,7 +159,8 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
     if (row.note.empty())
       o << ", \"rate_per_t_ad\": " << jsonNumber(row.g.rate) << ", \"rate_err\": " << jsonNumber(row.g.rate_err)
         << ", \"fit_t_ad\": [" << jsonNumber(row.g.t_from) << ", " << jsonNumber(row.g.t_to) << "], \"points\": " << row.g.points
-        << ", \"centre\": " << jsonString(row.g.rate < 0 ? "stable" : "unstable");
+        << ", \"centre\": " << jsonString(row.g.rate < 0 ? "stable" : "unstable")
+        << ", \"fit\": " << jsonString(row.envelope ? "envelope (extrema of an oscillation through the centre)" : "log|z|");
     else
       o << ", \"note\": " << jsonString(row.note);
     o << ", " << run::provenanceJson(*row.r) << "}";

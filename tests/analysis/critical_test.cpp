@@ -81,6 +81,20 @@ TEST(LateralGrowthRate, RefusesOscillationsAndShortWindows) {
   EXPECT_NO_THROW(lateralGrowthRate(t, z, 100, 0.05, 0.002, 100));
 }
 
+// A spiral: the envelope's rate from the extrema, whatever the phase.
+TEST(EnvelopeGrowthRate, RecoversTheEnvelopeOfASpiral) {
+  for (double lambda : {-0.001, 0.0005}) {
+    std::vector<double> t, z;
+    for (int i = 0; i <= 1500; ++i)
+      t.push_back(2.0 * i), z.push_back(0.02 * std::exp(lambda * 2 * i) * std::cos(2 * M_PI * 2 * i / 1000 + 0.3));
+    const GrowthRate g = envelopeGrowthRate(t, z, 200, 0.002);
+    // extrema of e^{λt} cos(ωt + φ) lie where tan(ωt + φ) = λ/ω: equally spaced, so their envelope is exact
+    EXPECT_NEAR(g.rate, lambda, 2e-6) << lambda;
+    EXPECT_GE(g.points, 5);
+    EXPECT_THROW(envelopeGrowthRate(t, z, 2500, 0.002), std::runtime_error);  // one extremum left
+  }
+}
+
 // λ(La) = 0.0005 (La - 21.3): the root from a line through two runs either
 // side, with an error that follows from the rates' errors.
 TEST(RateZero, FindsTheRootInsideTheBracket) {
