@@ -24,4 +24,9 @@ with open(os.path.join(here, "runs.tsv"), "w") as f:
     for dx0 in range(3, 12):
         sets = ["capsule.0.La=36", "capsule.1.La=36", "capsule.0.kappa_v=27.7778", "capsule.1.kappa_v=27.7778",
                 f"capsule.0.position=[{dx0 / 2:g}, 0.0, {z * h_over_a:.6g}]", f"capsule.1.position=[{-dx0 / 2:g}, 0.0, {-z * h_over_a:.6g}]"]
+        # The pair scene calls a pair scattered at a nearest-image distance of
+        # 10a; dx0 = 11a starts beyond it, so its row moves the line to 15a
+        # (inside the box's half length, 17.5a).
+        if dx0 > 10:
+            sets.append("run.stop_scatter_distance=15")
         f.write("\t".join([f"pair_dx{dx0}"] + sets) + "\n")
