@@ -1,5 +1,6 @@
 #include "analysis/critical.hpp"
 
+#include "analysis/fit.hpp"
 #include "analysis/oscillation.hpp"
 
 #include <gsl/gsl_fit.h>
@@ -12,12 +13,27 @@
 
 namespace softpair::analysis {
 
+namespace {
+// λ and its standard error from the line through log|z| (fitExponential: GSL,
+// the error from the scatter).
+GrowthRate rateOf(const std::vector<double>& t, const std::vector<double>& abs_z) {
+  const LinearFit f = fitExponential(t, abs_z);
+  GrowthRate g;
+  g.rate = f.slope;
+  g.rate_err = std::sqrt(f.cov11);
+  g.t_from = t.front();
+  g.t_to = t.back();
+  g.points = int(t.size());
+  return g;
+}
+}  // namespace
+
 GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
                              double z_min, double min_span) {
   if (t.size() != z.size()) throw std::invalid_argument("lateralGrowthRate: t and z differ in length");
   if (!(z_max > 0) || !(z_min >= 0) || !(z_min < z_max))
     throw std::invalid_argument("lateralGrowthRate: needs 0 <= z_min < z_max");
-  std::vector<double> tt, lz;
+  std::vector<double> tt, az;
   int sign = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < t_from) continue;
@@ -34,7 +50,7 @@ GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<dou
                                " (an oscillation, not an exponential)");
     sign = s;
     tt.push_back(t[i]);
-    lz.push_back(std::log(std::fabs(z[i])));
+    az.push_back(std::fabs(z[i]));
   }
   // Past the window: back out of the noise floor on the other side is an
   // oscillation too (a pair's lateral spiral crosses the floor on its way).
@@ -48,15 +64,7 @@ GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<dou
   if (tt.back() - tt.front() < min_span)
     throw std::runtime_error("lateralGrowthRate: the window spans " + std::to_string(tt.back() - tt.front()) + " < " +
                              std::to_string(min_span) + " (from t = " + std::to_string(tt.front()) + ")");
-  double c0, c1, cov00, cov01, cov11, sumsq;
-  gsl_fit_linear(tt.data(), 1, lz.data(), 1, tt.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
-  GrowthRate g;
-  g.rate = c1;
-  g.rate_err = std::sqrt(cov11);
-  g.t_from = tt.front();
-  g.t_to = tt.back();
-  g.points = int(tt.size());
-  return g;
+  return rateOf(tt, az);
 }
 
 GrowthRate envelopeGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double min_swing) {
@@ -64,22 +72,14 @@ GrowthRate envelopeGrowthRate(const std::vector<double>& t, const std::vector<do
   Curve c;
   for (std::size_t i = 0; i < t.size(); ++i)
     if (c.x.empty() || t[i] > c.x.back()) c.x.push_back(t[i]), c.y.push_back(z[i]);
-  std::vector<double> tt, lz;
+  std::vector<double> tt, az;
   for (const auto& e : findExtrema(c, min_swing))
     if (e.t >= t_from && e.y != 0 && e.t > c.x.front() && e.t < c.x.back())  // the series' ends are no extrema
-      tt.push_back(e.t), lz.push_back(std::log(std::fabs(e.y)));
+      tt.push_back(e.t), az.push_back(std::fabs(e.y));
   if (tt.size() < 3)
     throw std::runtime_error("envelopeGrowthRate: " + std::to_string(tt.size()) + " extrema with t >= " + std::to_string(t_from) +
                              ", need 3");
-  double c0, c1, cov00, cov01, cov11, sumsq;
-  gsl_fit_linear(tt.data(), 1, lz.data(), 1, tt.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
-  GrowthRate g;
-  g.rate = c1;
-  g.rate_err = std::sqrt(cov11);
-  g.t_from = tt.front();
-  g.t_to = tt.back();
-  g.points = int(tt.size());
-  return g;
+  return rateOf(tt, az);
 }
 
 RateZero rateZero(const std::vector<double>& p, const std::vector<double>& rate, const std::vector<double>& err,

@@ -21,7 +21,8 @@ struct Row {
   bool pair;
   double la, z0_h;  // z0: the single capsule's, or half the pair's lateral distance
   GrowthRate g;
-  bool envelope = false;  // the rate of an oscillation's envelope (extrema), not of |z| itself
+  bool oscillates = false;  // through the centre and back: no exponential in |z|
+  bool envelope = false;    // so the rate is the envelope's (extrema), not |z|'s
   std::string note;  // why it has no rate (failed, no fit)
 };
 
@@ -43,8 +44,7 @@ Zero zeroOf(const std::vector<Row>& rows, bool pair, int per_side) {
     out.why = e.what();
     int runs = 0, oscillating = 0;
     for (const auto& row : rows)
-      if (row.pair == pair) ++runs, oscillating += row.note.find("crosses the centre") != std::string::npos;
-    // (a run whose envelope was fitted carries no note: these are the ones too short for one)
+      if (row.pair == pair) ++runs, oscillating += row.oscillates && !row.note.empty();  // too short for the envelope
     if (oscillating > 0)
       out.why = std::to_string(oscillating) + " of " + std::to_string(runs) +
                 " runs oscillate through the centre with too few extrema for the envelope's rate (runs of several periods)";
@@ -102,7 +102,7 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
     for (std::size_t i = 0; i < t.size(); ++i) dat << t[i] << " " << z[i] << "\n";
     if (!dat) throw std::runtime_error("cannot write " + r.dir + "/lateral.dat");
     const auto& c = r.scene.capsules;
-    Row row{&r, pair, c[0].softness, (pair ? 0.5 * (c[0].position[2] - c[1].position[2]) : c[0].position[2]) / h, {}, ""};
+    Row row{&r, pair, c[0].softness, (pair ? 0.5 * (c[0].position[2] - c[1].position[2]) : c[0].position[2]) / h, {}, false, false, ""};
     if (pair && c[1].softness != c[0].softness)
       throw std::invalid_argument("critical-la: run " + r.dir + ": the pair's capsules differ in La");
     if (!r.failure.empty()) {
@@ -113,7 +113,8 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
       } catch (const std::exception& e) {
         row.note = e.what();
         // Through the centre and back: a spiral, whose envelope carries the rate.
-        if (row.note.find("crosses the centre") != std::string::npos) {
+        row.oscillates = row.note.find("crosses the centre") != std::string::npos;
+        if (row.oscillates) {
           try {
             row.g = envelopeGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_min_h);
             row.envelope = true;
