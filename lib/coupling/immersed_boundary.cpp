@@ -22,9 +22,15 @@ AxisStencil axisStencil(Kernel k, double position, long nodes, bool periodic) {
 }
 
 AxisStencil axisStencil(Kernel k, double position, long nodes, FaceKind low, FaceKind high) {
+  AxisStencil s;
+  fillAxisStencil(s, k, position, nodes, low, high);
+  return s;
+}
+
+void fillAxisStencil(AxisStencil& s, Kernel k, double position, long nodes, FaceKind low, FaceKind high) {
   if (!std::isfinite(position)) throw std::runtime_error("IB stencil: position is not finite");
   const bool periodic = low == FaceKind::Periodic;
-  AxisStencil s;
+  s.count = 0;
   const double R = supportRadius(k);
   // The nodes in (position - R, position + R]: always 2R of them (phi(r) = 0
   // at |r| = R). `last` follows from `first`, not from floor(position + R):
@@ -47,6 +53,20 @@ AxisStencil axisStencil(Kernel k, double position, long nodes, FaceKind low, Fac
     w3[0] = std::fmax(0.0, (2 - 3 * d - r) / 6);
     w3[1] = (1 + r) / 3;
     w3[2] = std::fmax(0.0, (2 + 3 * d - r) / 6);
+    // Inside the box (or periodic, not wrapping) and no zero weight (d = ±1/2
+    // exactly): the three nodes are filled directly, without the general
+    // loop's per-node face tests (most points of every step).
+    if (w3[0] != 0.0 && w3[2] != 0.0 && idx >= 0 && idx + 2 < nodes) {
+      for (int n = 0; n < 3; ++n) {
+        s.raw[n] = first + n;
+        s.index[n] = idx + n;
+        s.weight[n] = w3[n];
+        s.beyond_wall[n] = 0;
+        s.mirror[n] = 0;
+      }
+      s.count = 3;
+      return;
+    }
   }
   for (long i = first; i <= last; ++i, idx = (periodic && idx + 1 == nodes) ? 0 : idx + 1) {
     const double wgt = k == Kernel::ThreePoint ? w3[i - first] : phi(k, double(i) - position);
@@ -72,7 +92,6 @@ AxisStencil axisStencil(Kernel k, double position, long nodes, FaceKind low, Fac
     s.mirror[s.count] = mirror;
     ++s.count;
   }
-  return s;
 }
 
 void ImmersedBoundary::stencils(const std::vector<Vec3>& points, Stencils& out) const {
@@ -82,7 +101,7 @@ void ImmersedBoundary::stencils(const std::vector<Vec3>& points, Stencils& out) 
     s.near_face = s.wall = s.partly_mirrored = false;
     s.mirrored = 0;
     for (int d = 0; d < 3; ++d) {
-      s.a[d] = axisStencil(kernel_, points[p][d], box_.nodes[d], box_.kind(d, boundary::Low), box_.kind(d, boundary::High));
+      fillAxisStencil(s.a[d], kernel_, points[p][d], box_.nodes[d], box_.kind(d, boundary::Low), box_.kind(d, boundary::High));
       int mirrored = 0;
       for (int i = 0; i < s.a[d].count; ++i) {
         s.wall |= s.a[d].beyond_wall[i] != 0;
@@ -136,12 +155,12 @@ void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const std::vecto
 }
 
 void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const Stencils& st, std::vector<Vec3>& U,
-                                   Scratch& scratch) const {
+                                   Scratch& scratch, const NodeBox* box) const {
   auto& buffer = scratch.velocities;
   auto& needed = scratch.needed;
-  U.assign(st.size(), Vec3{0, 0, 0});
+  U.resize(st.size());
   if (st.empty()) return;
-  const NodeBox nb = stencilBox(st);
+  const NodeBox nb = box ? *box : stencilBox(st);
   // Only the nodes of some stencil (a shell around the membrane, a fraction
   // of the box) need a velocity.
   needed.assign(std::size_t(nb.size[0] * nb.size[1] * nb.size[2]), 0);
@@ -169,6 +188,25 @@ void ImmersedBoundary::interpolate(const lattice::Fluid& fluid, const Stencils& 
     // once at the end: the same bits as negating every term, IEEE rounding
     // being symmetric).
     const bool plain = plainRows(s);
+    if (plain && s.a[0].count == 3 && s.a[1].count == 3 && s.a[2].count == 3) {
+      // The common 3 x 3 x 3 stencil, unrolled: the same products
+      // (w_x w_y) w_z and the same order of sums as the general loop below.
+      double wxy[3][3];
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) wxy[j][i] = s.a[0].weight[i] * s.a[1].weight[j];
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) {
+          const Vec3* v = &buffer[nb.index(s.a[0].raw[0], s.a[1].boxIndex(j), s.a[2].boxIndex(k))];
+          for (int i = 0; i < 3; ++i) {
+            const double wgt = wxy[j][i] * s.a[2].weight[k];
+            for (int d = 0; d < 3; ++d) u[d] += wgt * v[i][d];
+          }
+        }
+      for (int d = 1; d < 3; ++d)
+        if (s.mirrored & (1u << d)) u[d] = -u[d];
+      U[p] = u;
+      continue;
+    }
     for (int k = 0; k < s.a[2].count; ++k)
       for (int j = 0; j < s.a[1].count; ++j) {
         if (plain) {
@@ -226,6 +264,33 @@ NodeBox ImmersedBoundary::spreadToBuffer(const Stencils& st, const std::vector<V
     const bool folded = fold && (*fold)[p];
     // Wholly across a symmetry face (and near no wall): every share is dropped.
     if (s.mirrored && !s.wall && !folded) continue;
+    if (!s.near_face && s.a[0].count == 3 && s.a[1].count == 3 && s.a[2].count == 3) {
+      // The common 3 x 3 x 3 stencil, unrolled (the same products and sums).
+      double wxy[3][3];
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) wxy[j][i] = s.a[0].weight[i] * s.a[1].weight[j];
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) {
+          Vec3* row = &buffer[nb.index(s.a[0].raw[0], s.a[1].raw[j], s.a[2].raw[k])];
+          for (int i = 0; i < 3; ++i) {
+            const double wgt = wxy[j][i] * s.a[2].weight[k];
+            for (int d = 0; d < 3; ++d) row[i][d] += F[p][d] * wgt;
+          }
+        }
+      continue;
+    }
+    if (!s.near_face) {  // a stencil row is a run of consecutive box nodes (the same sums, in order)
+      for (int k = 0; k < s.a[2].count; ++k)
+        for (int j = 0; j < s.a[1].count; ++j) {
+          Vec3* row = &buffer[nb.index(s.a[0].raw[0], s.a[1].raw[j], s.a[2].raw[k])];
+          for (int i = 0; i < s.a[0].count; ++i) {
+            const double wgt = s.a[0].weight[i] * s.a[1].weight[j] * s.a[2].weight[k];
+            Vec3& b = row[s.a[0].raw[i] - s.a[0].raw[0]];
+            for (int d = 0; d < 3; ++d) b[d] += F[p][d] * wgt;
+          }
+        }
+      continue;
+    }
     for (int k = 0; k < s.a[2].count; ++k)
       for (int j = 0; j < s.a[1].count; ++j)
         for (int i = 0; i < s.a[0].count; ++i) {

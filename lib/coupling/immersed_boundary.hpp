@@ -44,6 +44,9 @@ struct AxisStencil {
 };
 
 AxisStencil axisStencil(Kernel k, double position, long nodes, boundary::FaceKind low, boundary::FaceKind high);
+// The same, written into `s` (no copy of the stencil per axis and point).
+void fillAxisStencil(AxisStencil& s, Kernel k, double position, long nodes, boundary::FaceKind low,
+                     boundary::FaceKind high);
 // Periodic, or bounce-back walls at both ends.
 AxisStencil axisStencil(Kernel k, double position, long nodes, bool periodic);
 
@@ -89,8 +92,10 @@ class ImmersedBoundary {
   void interpolate(const lattice::Fluid& fluid, const std::vector<Vec3>& points, std::vector<Vec3>& U,
                    Scratch& scratch) const;
   // The same from the points' stencils (stencils() of the positions wanted).
+  // `box`, if given, is their node box as spreadToBuffer() of the same
+  // stencils returned it (saves finding it again).
   void interpolate(const lattice::Fluid& fluid, const Stencils& stencils, std::vector<Vec3>& U,
-                   Scratch& scratch) const;
+                   Scratch& scratch, const NodeBox* box = nullptr) const;
 
   // The points' stencils; throws if a position is not finite.
   void stencils(const std::vector<Vec3>& points, Stencils& out) const;

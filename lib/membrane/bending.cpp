@@ -18,19 +18,44 @@ double wrapAngle(double d) {
   return d;
 }
 
+// Three doubles in registers: the per-edge arithmetic below written on
+// Eigen's Vec3 compiled (GCC 12, -O3 -march=native) into 8-byte stores reloaded as
+// 16-byte pairs, store-forwarding stalls that took about half of the bending
+// time (perf annotate, session 14). The same formulas, component by component.
+struct R3 {
+  double x, y, z;
+};
+inline R3 operator-(const R3& a, const R3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline R3 operator*(double k, const R3& a) { return {k * a.x, k * a.y, k * a.z}; }
+inline R3 operator+(const R3& a, const R3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline double dot(const R3& a, const R3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline R3 cross(const R3& a, const R3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline R3 load(const Vec3& v) { return {v[0], v[1], v[2]}; }
+inline void store(Vec3& out, const R3& v) { out = Vec3(v.x, v.y, v.z); }
+
+// The hinge at edge e: its vector, the two faces' unnormalised normals, its
+// length and its angle. One out-of-line function for both the angle and the
+// forces, so that the two round alike (no contraction into FMAs that differs
+// between inlined copies): a rest shape is then exactly free of force.
+[[gnu::noinline]] double hinge(const std::vector<Vec3>& x, const Edge& e, R3& edge, R3& nA, R3& nB, double& len) {
+  const R3 a = load(x[e.a]), b = load(x[e.b]), c = load(x[e.c]), d = load(x[e.d]);
+  edge = b - a;
+  nA = cross(edge, c - a);  // face A = (a, b, c)
+  nB = cross(a - b, d - b);  // face B = (b, a, d)
+  len = std::sqrt(dot(edge, edge));
+  // With unnormalised normals both atan2 arguments carry the same positive
+  // factor |nA||nB||edge|, so no normalisation is needed.
+  return std::atan2(dot(cross(nA, nB), edge), dot(nA, nB) * len);
+}
+
 }  // namespace
 
 double dihedralAngle(const std::vector<Vec3>& x, const Edge& e) {
-  const Vec3& a = x[e.a];
-  const Vec3& b = x[e.b];
-  const Vec3 edge = b - a;
-  const Vec3 nA = (b - a).cross(x[e.c] - a);  // face A = (a, b, c)
-  const Vec3 nB = (a - b).cross(x[e.d] - b);  // face B = (b, a, d)
-  // With unnormalised normals both atan2 arguments carry the same positive
-  // factor |nA||nB||edge|, so no normalisation is needed.
-  const double s = nA.cross(nB).dot(edge);
-  const double c = nA.dot(nB) * edge.norm();
-  return std::atan2(s, c);
+  R3 edge, nA, nB;
+  double len;
+  return hinge(x, e, edge, nA, nB, len);
 }
 
 std::vector<double> restAngles(const std::vector<Vec3>& x, const std::vector<Edge>& edges,
@@ -48,19 +73,14 @@ double edgeBendingEnergy(const std::vector<Vec3>& x, const Edge& e, double theta
 
 double edgeBendingForces(const std::vector<Vec3>& x, const Edge& e, double theta0, double kb,
                          Vec3 (&force)[4]) {
-  const Vec3& a = x[e.a];
-  const Vec3& b = x[e.b];
-  const Vec3& c = x[e.c];
-  const Vec3& d = x[e.d];
-  const Vec3 edge = b - a;
-  const Vec3 nA = edge.cross(c - a);
-  const Vec3 nB = (a - b).cross(d - b);
-  const double len = edge.norm();
-  const double nA2 = nA.squaredNorm(), nB2 = nB.squaredNorm();
+  R3 edge, nA, nB;
+  double len;
+  const double theta = hinge(x, e, edge, nA, nB, len);
+  const double nA2 = dot(nA, nA), nB2 = dot(nB, nB);
   if (!(len > 0) || !(nA2 > 0) || !(nB2 > 0))
     throw std::runtime_error("bending: degenerate face at edge (" + std::to_string(e.a) + ", " +
                              std::to_string(e.b) + ")");
-  const double theta = std::atan2(nA.cross(nB).dot(edge), nA.dot(nB) * len);
+  const R3 a = load(x[e.a]), b = load(x[e.b]), c = load(x[e.c]), d = load(x[e.d]);
   const double dtheta = wrapAngle(theta - theta0);
 
   // Gradient of the dihedral angle (derived for this sign convention, the same
@@ -74,17 +94,17 @@ double edgeBendingForces(const std::vector<Vec3>& x, const Edge& e, double theta
   // (one division each for 1/|nA|², 1/|nB|² and 1/|e|: divisions dominate the
   // arithmetic here)
   const double inv_len = 1.0 / len;
-  const Vec3 uA = nA * (1.0 / nA2), uB = nB * (1.0 / nB2);
-  const Vec3 gc = -len * uA;
-  const Vec3 gd = -len * uB;
-  const Vec3 ga = -((c - b).dot(edge) * uA + (d - b).dot(edge) * uB) * inv_len;
-  const Vec3 gb = ((c - a).dot(edge) * uA + (d - a).dot(edge) * uB) * inv_len;
+  const R3 uA = (1.0 / nA2) * nA, uB = (1.0 / nB2) * nB;
   // E = √3 κb Δθ², F = -2√3 κb Δθ ∇θ.
   const double k = -2.0 * kSqrt3 * kb * dtheta;
-  force[0] = k * ga;
-  force[1] = k * gb;
-  force[2] = k * gc;
-  force[3] = k * gd;
+  const R3 gc = (-len) * uA;
+  const R3 gd = (-len) * uB;
+  const R3 ga = (-inv_len) * (dot(c - b, edge) * uA + dot(d - b, edge) * uB);
+  const R3 gb = inv_len * (dot(c - a, edge) * uA + dot(d - a, edge) * uB);
+  store(force[0], k * ga);
+  store(force[1], k * gb);
+  store(force[2], k * gc);
+  store(force[3], k * gd);
   return kSqrt3 * kb * dtheta * dtheta;
 }
 

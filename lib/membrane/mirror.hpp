@@ -22,16 +22,16 @@ struct MeshMirror {
   // One of each twin pair (and every self-twin), in increasing index order.
   std::vector<int> faces, edges;
 
+  // Component by component, not r[axis] = ...: writing one component at a
+  // variable index went through the stack, and reloading the vector stalled
+  // on store forwarding (perf, session 14).
   Vec3 reflect(const Vec3& x) const {
-    Vec3 r = x;
-    r[axis] = 2 * plane - x[axis];
-    return r;
+    return Vec3(axis == 0 ? 2 * plane - x[0] : x[0], axis == 1 ? 2 * plane - x[1] : x[1],
+                axis == 2 ? 2 * plane - x[2] : x[2]);
   }
   // A force or velocity: the normal component negated.
   Vec3 reflectVector(const Vec3& v) const {
-    Vec3 r = v;
-    r[axis] = -v[axis];
-    return r;
+    return Vec3(axis == 0 ? -v[0] : v[0], axis == 1 ? -v[1] : v[1], axis == 2 ? -v[2] : v[2]);
   }
   bool selfFace(int f) const { return faceTwin[f] == f; }
   bool selfEdge(int e) const { return edgeTwin[e] == e; }

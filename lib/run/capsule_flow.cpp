@@ -203,13 +203,17 @@ void CapsuleFlow::step() {
   std::vector<coupling::Vec3> dropped(capsules_.size(), coupling::Vec3{0, 0, 0});
   spreadBuffers_.resize(capsules_.size());
   stencils_.resize(capsules_.size());
+  coupling_.resize(capsules_.size());
 #pragma omp parallel for schedule(static, 1)
   for (long c = 0; c < nc; ++c) {
     const auto& x = capsules_[c].positions();
     // A mirrored capsule couples at its kept vertices only.
     const bool half = mirrored(std::size_t(c));
     const std::size_t np = half ? kept_[c].size() : x.size();
-    std::vector<coupling::Vec3> pts(np), fs(np);
+    auto& pts = coupling_[c].points;
+    auto& fs = coupling_[c].forces;
+    pts.resize(np);
+    fs.resize(np);
     for (std::size_t p = 0; p < np; ++p) {
       const std::size_t v = half ? std::size_t(kept_[c][p]) : p;
       const auto& f = forces_[c][v];
@@ -245,8 +249,8 @@ void CapsuleFlow::step() {
   interpScratch_.resize(capsules_.size());
   auto advect = [&](long c) {
     auto& x = capsules_[c].positions();
-    std::vector<coupling::Vec3> vel;
-    ib_.interpolate(*fluid_, stencils_[c], vel, interpScratch_[c]);  // at X(t), as spread
+    auto& vel = coupling_[c].velocities;
+    ib_.interpolate(*fluid_, stencils_[c], vel, interpScratch_[c], &written_[c]);  // at X(t), as spread
     const bool half = mirrored(std::size_t(c));
     for (std::size_t p = 0; p < vel.size(); ++p) {
       const std::size_t v = half ? std::size_t(kept_[c][p]) : p;

@@ -118,7 +118,10 @@ class CapsuleFlow {
   std::vector<std::vector<char>> fold_;
   // scratch
   std::vector<std::vector<membrane::Vec3>> forces_;
-  std::vector<coupling::Vec3> points_, pointForces_, velocities_;
+  struct CouplingScratch {
+    std::vector<coupling::Vec3> points, forces, velocities;
+  };
+  std::vector<CouplingScratch> coupling_;  // per capsule
 };
 
 }  // namespace softpair::run
