@@ -45,7 +45,8 @@ Zero zeroOf(const std::vector<Row>& rows, bool pair, int per_side) {
     int runs = 0, oscillating = 0;
     for (const auto& row : rows)
       if (row.pair == pair) ++runs, oscillating += row.oscillates && !row.note.empty();  // too short for the envelope
-    if (oscillating > 0)
+    if (runs == 0) out.why = "no runs of this kind yet";
+    else if (oscillating > 0)
       out.why = std::to_string(oscillating) + " of " + std::to_string(runs) +
                 " runs oscillate through the centre with too few extrema for the envelope's rate (runs of several periods)";
   }
@@ -170,8 +171,9 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
     << ",\n \"paper_statements\": [\n  "
     << statementJson("single-capsule critical La (centreline below, off-centre above), from growth rates", opt.paper_la_cr, single,
                      opt.agree_within);
-  if (std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.pair; }))
-    o << ",\n  " << statementJson("pair critical La at chi = 0.4, from growth rates", opt.paper_la_cr_pair, pair, opt.agree_within);
+  // The pairs' statement even without pair runs (then "not evaluated"), so
+  // that a report built while they run keeps the claim in its table.
+  o << ",\n  " << statementJson("pair critical La at chi = 0.4, from growth rates", opt.paper_la_cr_pair, pair, opt.agree_within);
   o << "]}\n";
   s.json = o.str();
   s.table = tab.str();

@@ -200,4 +200,22 @@ TEST(CriticalLaSummary, FindsTheZeroPerKindAndJudgesThePaper) {
   EXPECT_NE(s.table.find("\n19 0.00024"), std::string::npos) << s.table;
 }
 
+
+// A summary built while the pair rows are still running keeps the pairs'
+// claim in its statements (the report's table), judged not evaluated.
+TEST(CriticalLaSummary, StatesThePairClaimBeforeAnyPairRunHasEnded) {
+  const fs::path root = fs::temp_directory_path() / ("softpair_critical_nopair_" + std::to_string(::getpid()));
+  std::vector<softpair::run::RunRecord> runs;
+  for (double la : {20.0, 21.0, 22.0, 23.0})
+    runs.push_back(rateRun(root, "la" + std::to_string(int(la)), la, false, 4.4e-4 * (la - 21.5)));
+  const auto s = summariseCriticalLa(runs);
+  fs::remove_all(root);
+  EXPECT_TRUE(s.have_zero);
+  EXPECT_FALSE(s.have_zero_pair);
+  const auto at = s.json.find("\"claim\": \"pair critical La");
+  ASSERT_NE(at, std::string::npos) << s.json;
+  EXPECT_NE(s.json.find("not evaluated: no runs of this kind yet", at), std::string::npos) << s.json;
+  EXPECT_NE(s.json.find("\"evaluated\": false", at), std::string::npos);
+}
+
 }  // namespace
