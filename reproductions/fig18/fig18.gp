@@ -9,8 +9,11 @@ ok(f) = system("test -r '".f."' && echo 1 || echo 0") eq "1"
 # rows of f with a number in column c (gnuplot stops on a plot without one)
 nvalid(f, c) = int(system("awk '!/^#/ && NF >= ".c." && $".c." !~ /NaN/ {n++} END {print n + 0}' '".f."'"))
 xcol(s) = s == 1 ? 2 : s == 2 ? 4 : 3
-xlab(s) = word("La z_0^{lead}/h {/Symbol d}x_0/a", s)
-set key top left
+# (not word() of one string: "{/Symbol d}x_0/a" holds a space)
+xlab(s) = s == 1 ? "La" : s == 2 ? "z_0^{lead}/h" : "{/Symbol d}x_0/a"
+set key top left Left reverse
+# a small margin on x so that the end points and their error bars are not cut off
+set offsets graph 0.03, graph 0.03, 0, 0
 do for [term in "pngcairo svg"] {
   ext = term eq "pngcairo" ? "png" : "svg"
   if (ext eq "png") { set terminal pngcairo size 700,500 enhanced font ",11" } else { set terminal svg size 700,500 enhanced font "Helvetica,11" }
