@@ -3,10 +3,13 @@
 #include "analysis/fit.hpp"
 #include "analysis/oscillation.hpp"
 
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_multifit_nlinear.h>
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -80,6 +83,103 @@ GrowthRate envelopeGrowthRate(const std::vector<double>& t, const std::vector<do
     throw std::runtime_error("envelopeGrowthRate: " + std::to_string(tt.size()) + " extrema with t >= " + std::to_string(t_from) +
                              ", need 3");
   return rateOf(tt, az);
+}
+
+namespace {
+struct SpiralData {
+  const std::vector<double>* tau;  // t - t0
+  const std::vector<double>* z;
+};
+// residual_i = exp(λ τ_i) (a cos ω τ_i + b sin ω τ_i) - z_i; parameters (a, b, λ, ω)
+int spiralF(const gsl_vector* p, void* data, gsl_vector* f) {
+  const auto* d = static_cast<const SpiralData*>(data);
+  const double a = gsl_vector_get(p, 0), b = gsl_vector_get(p, 1), l = gsl_vector_get(p, 2), w = gsl_vector_get(p, 3);
+  for (std::size_t i = 0; i < d->tau->size(); ++i) {
+    const double x = (*d->tau)[i];
+    gsl_vector_set(f, i, std::exp(l * x) * (a * std::cos(w * x) + b * std::sin(w * x)) - (*d->z)[i]);
+  }
+  return GSL_SUCCESS;
+}
+int spiralDf(const gsl_vector* p, void* data, gsl_matrix* J) {
+  const auto* d = static_cast<const SpiralData*>(data);
+  const double a = gsl_vector_get(p, 0), b = gsl_vector_get(p, 1), l = gsl_vector_get(p, 2), w = gsl_vector_get(p, 3);
+  for (std::size_t i = 0; i < d->tau->size(); ++i) {
+    const double x = (*d->tau)[i], e = std::exp(l * x), c = std::cos(w * x), s = std::sin(w * x);
+    gsl_matrix_set(J, i, 0, e * c);
+    gsl_matrix_set(J, i, 1, e * s);
+    gsl_matrix_set(J, i, 2, x * e * (a * c + b * s));
+    gsl_matrix_set(J, i, 3, x * e * (b * c - a * s));
+  }
+  return GSL_SUCCESS;
+}
+}  // namespace
+
+GrowthRate spiralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
+                            double* omega) {
+  if (t.size() != z.size()) throw std::invalid_argument("spiralGrowthRate: t and z differ in length");
+  if (!(z_max > 0)) throw std::invalid_argument("spiralGrowthRate: needs z_max > 0");
+  std::vector<double> tau, zz, crossings;
+  double t0 = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < t_from) continue;
+    if (!std::isfinite(z[i])) throw std::runtime_error("spiralGrowthRate: z is not finite at t = " + std::to_string(t[i]));
+    if (std::fabs(z[i]) > z_max) break;  // out of the linear regime
+    if (tau.empty()) t0 = t[i];
+    else if ((z[i] > 0) != (zz.back() > 0) && z[i] != 0) {
+      // linear interpolation of the crossing between the two samples
+      const double tp = t0 + tau.back();
+      crossings.push_back(tp + (t[i] - tp) * zz.back() / (zz.back() - z[i]));
+    }
+    tau.push_back(t[i] - t0);
+    zz.push_back(z[i]);
+  }
+  if (crossings.size() < 2)
+    throw std::runtime_error("spiralGrowthRate: " + std::to_string(crossings.size()) + " zero crossings with t >= " +
+                             std::to_string(t_from) + " and |z| <= " + std::to_string(z_max) + ", need 2");
+  if (tau.size() < 8) throw std::runtime_error("spiralGrowthRate: fewer than 8 points in the window");
+  // Start: ω from the mean spacing of the crossings (half periods), λ = 0,
+  // a and b from the linear least squares at that ω.
+  const double w0 = std::numbers::pi * double(crossings.size() - 1) / (crossings.back() - crossings.front());
+  double scc = 0, sss = 0, scs = 0, szc = 0, szs = 0;
+  for (std::size_t i = 0; i < tau.size(); ++i) {
+    const double c = std::cos(w0 * tau[i]), s = std::sin(w0 * tau[i]);
+    scc += c * c, sss += s * s, scs += c * s, szc += zz[i] * c, szs += zz[i] * s;
+  }
+  const double det = scc * sss - scs * scs;
+  double x0[4] = {det != 0 ? (szc * sss - szs * scs) / det : zz.front(), det != 0 ? (szs * scc - szc * scs) / det : 0, 0.0, w0};
+  SpiralData data{&tau, &zz};
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = spiralF;
+  fdf.df = spiralDf;
+  fdf.fvv = nullptr;
+  fdf.n = tau.size();
+  fdf.p = 4;
+  fdf.params = &data;
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, tau.size(), 4);
+  gsl_vector_view xv = gsl_vector_view_array(x0, 4);
+  gsl_multifit_nlinear_init(&xv.vector, &fdf, w);
+  int info = 0;
+  const int status = gsl_multifit_nlinear_driver(400, 1e-12, 1e-12, 1e-14, nullptr, nullptr, &info, w);
+  const gsl_vector* x = gsl_multifit_nlinear_position(w);
+  GrowthRate g;
+  g.rate = gsl_vector_get(x, 2);
+  const double wf = gsl_vector_get(x, 3);
+  gsl_matrix* covar = gsl_matrix_alloc(4, 4);
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
+  double chisq = 0;
+  gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chisq);
+  const double dof = double(tau.size()) - 4;
+  g.rate_err = std::sqrt(chisq / dof * gsl_matrix_get(covar, 2, 2));  // scaled by the residual (no given errors)
+  gsl_matrix_free(covar);
+  gsl_multifit_nlinear_free(w);
+  if (status != GSL_SUCCESS || !std::isfinite(g.rate) || !(wf > 0))
+    throw std::runtime_error("spiralGrowthRate: the fit did not converge (GSL status " + std::to_string(status) + ")");
+  g.t_from = t0;
+  g.t_to = t0 + tau.back();
+  g.points = int(tau.size());
+  if (omega) *omega = wf;
+  return g;
 }
 
 RateZero rateZero(const std::vector<double>& p, const std::vector<double>& rate, const std::vector<double>& err,

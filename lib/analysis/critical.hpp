@@ -34,6 +34,17 @@ GrowthRate lateralGrowthRate(const std::vector<double>& t, const std::vector<dou
 // min_swing) with t >= t_from. Throws with fewer than 3 such extrema.
 GrowthRate envelopeGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double min_swing);
 
+// The same mode fitted whole: z = exp(λ (t - t0)) (a cos ω(t - t0) + b sin ω(t - t0))
+// over the points with t >= t_from up to where |z| first exceeds z_max (the
+// linear regime; t0 the first point), by GSL nonlinear least squares started
+// from ω of the zero crossings and a, b of the linear fit at λ = 0. Unlike the
+// envelope it needs no third extremum: a growing spiral that leaves the
+// linear regime after one swing still has its rate. Throws with fewer than
+// two zero crossings in the window (less than half a period) or when the fit
+// does not converge. `omega`, if given, receives ω.
+GrowthRate spiralGrowthRate(const std::vector<double>& t, const std::vector<double>& z, double t_from, double z_max,
+                            double* omega = nullptr);
+
 struct RateZero {
   double value = 0, err = 0;  // the parameter where λ = 0, and its standard error
   double below = 0, above = 0;  // bracket: the largest parameter with λ < 0 and the smallest with λ > 0 (if ordered so)

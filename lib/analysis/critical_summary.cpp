@@ -22,7 +22,10 @@ struct Row {
   double la, z0_h;  // z0: the single capsule's, or half the pair's lateral distance
   GrowthRate g;
   bool oscillates = false;  // through the centre and back: no exponential in |z|
-  bool envelope = false;    // so the rate is the envelope's (extrema), not |z|'s
+  bool spiral = false;      // so the rate is the spiral fit's (spiralGrowthRate), not |z|'s
+  double omega = 0;         // the spiral's angular frequency (per t_ad)
+  GrowthRate envelope;      // the check: the rate of the extrema's envelope, where there are 3 of them
+  std::string envelope_note;  // why there is no envelope rate
   std::string note;  // why it has no rate (failed, no fit)
 };
 
@@ -44,11 +47,11 @@ Zero zeroOf(const std::vector<Row>& rows, bool pair, int per_side) {
     out.why = e.what();
     int runs = 0, oscillating = 0;
     for (const auto& row : rows)
-      if (row.pair == pair) ++runs, oscillating += row.oscillates && !row.note.empty();  // too short for the envelope
+      if (row.pair == pair) ++runs, oscillating += row.oscillates && !row.note.empty();  // too short for the spiral fit
     if (runs == 0) out.why = "no runs of this kind yet";
     else if (oscillating > 0)
       out.why = std::to_string(oscillating) + " of " + std::to_string(runs) +
-                " runs oscillate through the centre with too few extrema for the envelope's rate (runs of several periods)";
+                " runs oscillate through the centre with too little of a swing in the linear regime for the spiral's rate";
   }
   return out;
 }
@@ -103,7 +106,7 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
     for (std::size_t i = 0; i < t.size(); ++i) dat << t[i] << " " << z[i] << "\n";
     if (!dat) throw std::runtime_error("cannot write " + r.dir + "/lateral.dat");
     const auto& c = r.scene.capsules;
-    Row row{&r, pair, c[0].softness, (pair ? 0.5 * (c[0].position[2] - c[1].position[2]) : c[0].position[2]) / h, {}, false, false, ""};
+    Row row{&r, pair, c[0].softness, (pair ? 0.5 * (c[0].position[2] - c[1].position[2]) : c[0].position[2]) / h};
     if (pair && c[1].softness != c[0].softness)
       throw std::invalid_argument("critical-la: run " + r.dir + ": the pair's capsules differ in La");
     if (!r.failure.empty()) {
@@ -113,15 +116,24 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
         row.g = lateralGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_max_h, opt.z_min_h, opt.min_span);
       } catch (const std::exception& e) {
         row.note = e.what();
-        // Through the centre and back: a spiral, whose envelope carries the rate.
+        // Through the centre and back: a spiral. Its rate from the fit of the
+        // whole oscillation (which needs half a period, not three extrema: a
+        // growing spiral leaves the linear regime after about one swing); the
+        // envelope of the extrema, where there are enough, as the check.
         row.oscillates = row.note.find("crosses the centre") != std::string::npos;
         if (row.oscillates) {
+          const double from = pair ? opt.t_from_pair : opt.t_from;
           try {
-            row.g = envelopeGrowthRate(t, z, pair ? opt.t_from_pair : opt.t_from, opt.z_min_h);
-            row.envelope = true;
+            row.g = spiralGrowthRate(t, z, from, opt.z_max_h, &row.omega);
+            row.spiral = true;
             row.note.clear();
           } catch (const std::exception& e2) {
             row.note += "; " + std::string(e2.what());
+          }
+          try {
+            row.envelope = envelopeGrowthRate(t, z, from, opt.z_min_h);
+          } catch (const std::exception& e3) {
+            row.envelope_note = e3.what();
           }
         }
       }
@@ -162,7 +174,15 @@ CriticalLaSummary summariseCriticalLa(const std::vector<run::RunRecord>& runs, c
       o << ", \"rate_per_t_ad\": " << jsonNumber(row.g.rate) << ", \"rate_err\": " << jsonNumber(row.g.rate_err)
         << ", \"fit_t_ad\": [" << jsonNumber(row.g.t_from) << ", " << jsonNumber(row.g.t_to) << "], \"points\": " << row.g.points
         << ", \"centre\": " << jsonString(row.g.rate < 0 ? "stable" : "unstable")
-        << ", \"fit\": " << jsonString(row.envelope ? "envelope (extrema of an oscillation through the centre)" : "log|z|");
+        << ", \"fit\": " << jsonString(row.spiral ? "spiral exp(rate t) (a cos wt + b sin wt) (oscillates through the centre)" : "log|z|");
+    if (row.note.empty() && row.spiral) {
+      o << ", \"omega_per_t_ad\": " << jsonNumber(row.omega) << ", \"envelope_check\": ";
+      if (row.envelope_note.empty())
+        o << "{\"rate_per_t_ad\": " << jsonNumber(row.envelope.rate) << ", \"rate_err\": " << jsonNumber(row.envelope.rate_err)
+          << ", \"extrema\": " << row.envelope.points << "}";
+      else
+        o << "{\"note\": " << jsonString(row.envelope_note) << "}";
+    }
     else
       o << ", \"note\": " << jsonString(row.note);
     o << ", " << run::provenanceJson(*row.r) << "}";

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -93,6 +94,47 @@ TEST(EnvelopeGrowthRate, RecoversTheEnvelopeOfASpiral) {
     EXPECT_GE(g.points, 5);
     EXPECT_THROW(envelopeGrowthRate(t, z, 2500, 0.002), std::runtime_error);  // one extremum left
   }
+}
+
+// The spiral fitted whole: λ and ω of e^{λt} cos(ωt + φ) to 1 % (the fits'
+// floor in the issue) from 200 t_ad on, for a decaying and a growing mode,
+// and for a growing one that leaves the linear regime (|z| > 0.05) after about
+// one swing, where the envelope has too few extrema. Measurement noise of
+// 2·10⁻⁴ (the runs' output jitter is ~10⁻⁵ h) is added to show the fit
+// tolerates it; the quoted error must cover the true value.
+TEST(SpiralGrowthRate, RecoversRateAndFrequencyOfASpiral) {
+  const double omega = 2 * M_PI / 1000;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 2e-4);
+  for (double lambda : {-0.001, -0.0004, 0.0005, 0.0015}) {
+    std::vector<double> t, z;
+    for (int i = 0; i <= 1000; ++i)
+      t.push_back(2.0 * i), z.push_back(0.02 * std::exp(lambda * 2 * i) * std::cos(omega * 2 * i + 0.3) + noise(rng));
+    double w = 0;
+    const GrowthRate g = spiralGrowthRate(t, z, 200, 0.05, &w);
+    EXPECT_NEAR(g.rate, lambda, 0.01 * std::fabs(lambda)) << lambda;
+    EXPECT_NEAR(w, omega, 0.01 * omega) << lambda;
+    EXPECT_LE(std::fabs(g.rate - lambda), 4 * g.rate_err) << lambda;
+    EXPECT_GE(g.t_from, 200);
+  }
+  {
+    // Growing, then saturating off the centre as it leaves the linear regime
+    // (the pair at La = 24): one extremum after 200 t_ad, so no envelope.
+    const double lambda = 0.0015;
+    std::vector<double> t, z;
+    for (int i = 0; i <= 1000; ++i) {
+      const double ti = std::min(2.0 * i, 900.0);
+      t.push_back(2.0 * i), z.push_back(0.02 * std::exp(lambda * ti) * std::cos(omega * ti + 0.3) + noise(rng));
+    }
+    const GrowthRate g = spiralGrowthRate(t, z, 200, 0.05);
+    EXPECT_NEAR(g.rate, lambda, 0.01 * lambda);
+    EXPECT_LT(g.t_to, 900);  // the window ends where |z| first exceeds 0.05
+    EXPECT_THROW(envelopeGrowthRate(t, z, 200, 0.002), std::runtime_error);
+  }
+  // Less than half a period in the window: no frequency, no rate.
+  std::vector<double> t, z;
+  for (int i = 0; i <= 100; ++i) t.push_back(2.0 * i), z.push_back(0.02 * std::cos(omega * 2 * i));
+  EXPECT_THROW(spiralGrowthRate(t, z, 0, 0.05), std::runtime_error);
 }
 
 // λ(La) = 0.0005 (La - 21.3): the root from a line through two runs either
