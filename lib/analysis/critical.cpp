@@ -3,7 +3,6 @@
 #include "analysis/fit.hpp"
 #include "analysis/oscillation.hpp"
 
-#include <gsl/gsl_blas.h>
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
@@ -155,24 +154,12 @@ GrowthRate spiralGrowthRate(const std::vector<double>& t, const std::vector<doub
   fdf.n = tau.size();
   fdf.p = 4;
   fdf.params = &data;
-  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
-  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, tau.size(), 4);
-  gsl_vector_view xv = gsl_vector_view_array(x0, 4);
-  gsl_multifit_nlinear_init(&xv.vector, &fdf, w);
-  int info = 0;
-  const int status = gsl_multifit_nlinear_driver(400, 1e-12, 1e-12, 1e-14, nullptr, nullptr, &info, w);
-  const gsl_vector* x = gsl_multifit_nlinear_position(w);
+  const NonlinearFit nl = fitNonlinear(fdf, {x0[0], x0[1], x0[2], x0[3]}, 400, 1e-12, 1e-12, 1e-14);
+  const int status = nl.status;
   GrowthRate g;
-  g.rate = gsl_vector_get(x, 2);
-  const double wf = gsl_vector_get(x, 3);
-  gsl_matrix* covar = gsl_matrix_alloc(4, 4);
-  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
-  double chisq = 0;
-  gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chisq);
-  const double dof = double(tau.size()) - 4;
-  g.rate_err = std::sqrt(chisq / dof * gsl_matrix_get(covar, 2, 2));  // scaled by the residual (no given errors)
-  gsl_matrix_free(covar);
-  gsl_multifit_nlinear_free(w);
+  g.rate = nl.x[2];
+  const double wf = nl.x[3];
+  g.rate_err = nl.err[2];  // scaled by the residual (no given errors)
   if (status != GSL_SUCCESS || !std::isfinite(g.rate) || !(wf > 0))
     throw std::runtime_error("spiralGrowthRate: the fit did not converge (GSL status " + std::to_string(status) + ")");
   g.t_from = t0;

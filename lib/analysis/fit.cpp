@@ -1,5 +1,7 @@
 #include "analysis/fit.hpp"
 
+#include <gsl/gsl_blas.h>
+
 #include <gsl/gsl_fit.h>
 
 #include <cmath>
@@ -27,6 +29,35 @@ double observedOrder(const std::vector<double>& h, const std::vector<double>& e)
   std::vector<double> lh(h.size()), le(e.size());
   for (std::size_t i = 0; i < h.size(); ++i) { lh[i] = std::log(h[i]); le[i] = std::log(e[i]); }
   return fitLinear(lh, le).slope;
+}
+
+NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<double>& x0, std::size_t max_iter, double xtol,
+                          double gtol, double ftol) {
+  const std::size_t n = fdf.n, p = fdf.p;
+  if (x0.size() != p) throw std::invalid_argument("fitNonlinear: x0 has the wrong size");
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, p);
+  std::vector<double> start = x0;
+  gsl_vector_view xv = gsl_vector_view_array(start.data(), p);
+  gsl_multifit_nlinear_init(&xv.vector, &fdf, w);
+  int info = 0;
+  NonlinearFit fit;
+  fit.status = gsl_multifit_nlinear_driver(max_iter, xtol, gtol, ftol, nullptr, nullptr, &info, w);
+  fit.converged = fit.status == GSL_SUCCESS;
+  const gsl_vector* x = gsl_multifit_nlinear_position(w);
+  gsl_matrix* covar = gsl_matrix_alloc(p, p);
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
+  const gsl_vector* f = gsl_multifit_nlinear_residual(w);
+  gsl_blas_ddot(f, f, &fit.chisq);
+  const double dof = double(n) - double(p);
+  const double scale = dof > 0 ? std::sqrt(fit.chisq / dof) : 0;
+  for (std::size_t i = 0; i < p; ++i) {
+    fit.x.push_back(gsl_vector_get(x, i));
+    fit.err.push_back(scale * std::sqrt(gsl_matrix_get(covar, i, i)));
+  }
+  gsl_matrix_free(covar);
+  gsl_multifit_nlinear_free(w);
+  return fit;
 }
 
 }  // namespace softpair::analysis

@@ -2,6 +2,8 @@
 // Least-squares fits used by the validation ladder and the figures (GSL).
 #include <vector>
 
+#include <gsl/gsl_multifit_nlinear.h>
+
 namespace softpair::analysis {
 
 struct LinearFit {
@@ -15,6 +17,19 @@ LinearFit fitLinear(const std::vector<double>& x, const std::vector<double>& y);
 // Exponential decay y = A exp(-lambda t), fitted as a line in log y
 // (every y must be > 0). Returns {log A, -lambda, ...}.
 LinearFit fitExponential(const std::vector<double>& t, const std::vector<double>& y);
+
+// GSL nonlinear least squares (trust region, Levenberg-Marquardt) of fdf
+// from x0: the parameters, their standard errors scaled by the residual
+// (sqrt(chisq / dof); 0 without degrees of freedom: the data carry no given
+// uncertainty), the residual sum of squares and whether the driver converged.
+struct NonlinearFit {
+  std::vector<double> x, err;
+  double chisq = 0;
+  int status = 0;
+  bool converged = false;
+};
+NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<double>& x0, std::size_t max_iter, double xtol,
+                          double gtol, double ftol);
 
 // Observed order of convergence from errors e at grid spacings h: slope of
 // log e against log h (least squares over all points).

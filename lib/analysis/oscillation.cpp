@@ -214,32 +214,15 @@ DampingFit fitDamping(const std::vector<Extremum>& extrema, double skip_periods)
   fdf.n = used.size();
   fdf.p = 3;
   fdf.params = &data;
-  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
-  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, used.size(), 3);
-  double x0[3] = {A0, g0, ye0};
-  gsl_vector_view xv = gsl_vector_view_array(x0, 3);
-  gsl_multifit_nlinear_init(&xv.vector, &fdf, w);
-  int info = 0;
-  const int status = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, w);
-  fit.converged = status == GSL_SUCCESS;
-  const gsl_vector* x = gsl_multifit_nlinear_position(w);
-  fit.amplitude = gsl_vector_get(x, 0);
-  fit.gamma = gsl_vector_get(x, 1);
-  fit.y_eq = gsl_vector_get(x, 2);
-  gsl_matrix* covar = gsl_matrix_alloc(3, 3);
-  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
-  const gsl_vector* f = gsl_multifit_nlinear_residual(w);
-  double chisq = 0;
-  gsl_blas_ddot(f, f, &chisq);
-  const double dof = double(used.size()) - 3;
-  // errors scaled by the residual (the extrema carry no given uncertainty)
-  const double scale = dof > 0 ? std::sqrt(chisq / dof) : 0;
-  fit.amplitude_err = scale * std::sqrt(gsl_matrix_get(covar, 0, 0));
-  fit.gamma_err = scale * std::sqrt(gsl_matrix_get(covar, 1, 1));
-  fit.y_eq_err = scale * std::sqrt(gsl_matrix_get(covar, 2, 2));
-  fit.rms_residual = std::sqrt(chisq / double(used.size()));
-  gsl_matrix_free(covar);
-  gsl_multifit_nlinear_free(w);
+  const NonlinearFit nl = fitNonlinear(fdf, {A0, g0, ye0}, 200, 1e-10, 1e-10, 1e-12);
+  fit.converged = nl.converged;
+  fit.amplitude = nl.x[0];
+  fit.gamma = nl.x[1];
+  fit.y_eq = nl.x[2];
+  fit.amplitude_err = nl.err[0];
+  fit.gamma_err = nl.err[1];
+  fit.y_eq_err = nl.err[2];
+  fit.rms_residual = std::sqrt(nl.chisq / double(used.size()));
   return fit;
 }
 
