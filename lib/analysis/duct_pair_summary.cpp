@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -46,10 +47,21 @@ double maxVolumeDrift(const run::RunRecord& r) {
 std::string stabilityJson(PairStability s) { return s == PairStability::None ? "null" : jsonString(name(s)); }
 
 // The paper's statement, our number and whether they agree.
+// `ours` is JSON (a number, or a string naming what the judgement stands on);
+// a claim the runs cannot judge yet is written with "evaluated": false.
 std::string claim(const std::string& what, const std::string& paper, const std::string& ours, bool agrees,
-                  const std::string& rule) {
+                  const std::string& rule, bool evaluated = true) {
   return "{\"claim\": " + jsonString(what) + ", \"paper\": " + jsonString(paper) + ", \"ours\": " + ours +
-         ", \"agrees\": " + jsonBool(agrees) + ", \"rule\": " + jsonString(rule) + "}";
+         ", \"agrees\": " + (evaluated ? jsonBool(agrees) : std::string("null")) + ", \"rule\": " + jsonString(rule) +
+         (evaluated ? "" : ", \"evaluated\": false") + "}";
+}
+
+// "La 10: 0.58, La 100: 0.4" (values to three digits).
+std::string listed(const std::string& label, const std::vector<std::pair<double, double>>& v) {
+  std::ostringstream o;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    o << (i ? ", " : "") << label << " " << v[i].first << ": " << std::setprecision(3) << v[i].second << std::setprecision(6);
+  return o.str();
 }
 
 // Resolutions given to a few digits: equal on a grid far finer than that.
@@ -239,7 +251,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
     const auto& l = st.lines[i];
     o << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonNumber(l.a) << ", \"La\": " << jsonNumber(l.la)
       << ", \"dx0_a\": " << jsonNumber(l.dx0_a) << ", \"z0_lead_h\": " << jsonNumber(l.z0_lead_h)
-      << ", \"stable\": " << l.stable << ", \"stable_dx_a\": [" << jsonNumber(l.stable_dx_min_a) << ", "
+      << ", \"runs\": " << l.runs << ", \"stable\": " << l.stable << ", \"stable_dx_a\": [" << jsonNumber(l.stable_dx_min_a) << ", "
       << jsonNumber(l.stable_dx_max_a) << "], \"partially_stable\": " << l.partially_stable << ", \"partial_dx_a\": ["
       << jsonNumber(l.partial_dx_min_a) << ", " << jsonNumber(l.partial_dx_max_a) << "]}";
   }
@@ -274,35 +286,96 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
     return nullptr;
   };
   std::vector<std::string> claims;
+  const auto text = [](const std::string& t) { return jsonString(t); };
   if (const auto* c = cell(1, 3))
     claims.push_back(claim("La = 1, dx0 = 3a: share of starts that capture", "about 0.9",
                            jsonNumber(c->capture_fraction), std::fabs(c->capture_fraction - 0.9) <= 0.1,
-                           "within 0.1 of 0.9 (6 of the panel's 61 starts)"));
-  claims.push_back(claim("capture grows more likely as La falls (each dx0)", "yes", jsonBool(st.capture_falls_with_la),
-                         st.capture_falls_with_la, "capture fraction non-increasing in La in every dx0"));
-  claims.push_back(claim("capture grows more likely as dx0 falls (each La)", "yes", jsonBool(st.capture_falls_with_dx0),
-                         st.capture_falls_with_dx0, "capture fraction non-increasing in dx0 at every La"));
-  claims.push_back(claim("swap & capture and pass & capture become rarer as La grows", "yes",
-                         jsonBool(st.new_types_fall_with_la), st.new_types_fall_with_la,
-                         "their count non-increasing in La"));
-  claims.push_back(claim("partially stable pairs only for La < 100", "yes", jsonBool(st.partially_stable_only_below_100),
-                         st.partially_stable_only_below_100, "none at La >= 100 and some below"));
+                           "within 0.1 of 0.9 (6 of the panel's 61 starts), over its " + std::to_string(c->decided) +
+                               " decided runs"));
+  else
+    claims.push_back(claim("La = 1, dx0 = 3a: share of starts that capture", "about 0.9", text("no La = 1, dx0 = 3a run yet"),
+                           false, "within 0.1 of 0.9", false));
+  {
+    std::string ours = st.capture_falls_with_la ? "yes" : "no";
+    for (const auto& c : st.la_trend)
+      ours += "; dx0 = " + jsonNumber(c.group) + "a: " + listed("La", c.values) + " (" + std::to_string(c.starts) +
+              " common starts)";
+    claims.push_back(claim("capture grows more likely as La falls (each dx0)", "yes", text(ours), st.capture_falls_with_la,
+                           "capture fraction non-increasing in La in every dx0, over the starts decided at every La",
+                           st.la_trend_starts > 0));
+  }
+  {
+    std::string ours = st.capture_falls_with_dx0 ? "yes" : "no";
+    for (const auto& c : st.dx0_trend)
+      ours += "; La = " + jsonNumber(c.group) + ": " + listed("dx0/a", c.values) + " (" + std::to_string(c.starts) +
+              " common starts)";
+    claims.push_back(claim("capture grows more likely as dx0 falls (each La)", "yes", text(ours), st.capture_falls_with_dx0,
+                           "capture fraction non-increasing in dx0 at every La, over the starts decided at every dx0",
+                           st.dx0_trend_starts > 0));
+  }
+  {
+    std::vector<std::pair<double, double>> v;
+    for (const auto& [la, n] : st.new_types_common) v.emplace_back(la, n);
+    claims.push_back(claim("swap & capture and pass & capture become rarer as La grows", "yes",
+                           text(std::string(st.new_types_fall_with_la ? "yes" : "no") + ": " + listed("La", v) + " (over " +
+                                std::to_string(st.new_types_starts) + " starts decided at every La)"),
+                           st.new_types_fall_with_la, "their count non-increasing in La", st.new_types_starts > 0));
+  }
+  {
+    std::vector<std::pair<double, double>> v;
+    for (const auto& l : st.la) v.emplace_back(l.la, l.partially_stable);
+    claims.push_back(claim("partially stable pairs only for La < 100", "yes",
+                           text(std::string(st.partially_stable_only_below_100 ? "yes" : "no") +
+                                ": partially stable pairs " + listed("La", v)),
+                           st.partially_stable_only_below_100, "none at La >= 100 and some below",
+                           st.la.size() >= 2));
+  }
   if (const auto* l = per_la(100))
     claims.push_back(claim("La = 100: capture mostly with the capsules on different sides", "mostly",
                            jsonNumber(l->opposite_side_fraction), l->opposite_side_fraction > 0.5,
-                           "share of captures started with z0_lead z0_lag < 0 above 0.5"));
+                           "share of captures started with z0_lead z0_lag < 0 above 0.5 (" +
+                               std::to_string(l->captures_opposite_sides) + " of " + std::to_string(l->captures) + ")",
+                           l->captures > 0));
+  else
+    claims.push_back(claim("La = 100: capture mostly with the capsules on different sides", "mostly",
+                           text("no La = 100 run yet"), false, "share of captures started with z0_lead z0_lag < 0 above 0.5",
+                           false));
   claims.push_back(claim("the map is more symmetric in z0_lag for softer capsules", "yes",
-                         jsonBool(st.symmetry_grows_as_la_falls), st.symmetry_grows_as_la_falls,
-                         "share of mirror starts (z0_lag, -z0_lag) with the same capture/scatter outcome non-increasing in La"));
+                         text(std::string(st.symmetry_grows_as_la_falls ? "yes" : "no") + ": " +
+                              listed("La", st.symmetry_common) + " (" + std::to_string(st.symmetry_mirror_pairs) +
+                              " mirror pairs decided at every La)"),
+                         st.symmetry_grows_as_la_falls,
+                         "share of mirror starts (z0_lag, -z0_lag) with the same capture/scatter outcome non-increasing in La",
+                         st.symmetry_mirror_pairs > 0));
+  // Fig. 8's two lines: judged on the runs the line has (its count in the text).
   if (const auto* l = line(10, 3, 0.2); l && l->partially_stable)
     claims.push_back(claim("La = 10, dx0 = 3a, z0_lead = 0.2h: partially stable axial distances", "about 2.5a to 3.5a",
                            "[" + jsonNumber(l->partial_dx_min_a) + ", " + jsonNumber(l->partial_dx_max_a) + "]",
                            std::fabs(l->partial_dx_min_a - 2.5) <= 0.3 && std::fabs(l->partial_dx_max_a - 3.5) <= 0.3,
-                           "each end within 0.3a"));
+                           "each end within 0.3a, over the line's " + std::to_string(l->runs) + " runs"));
+  else if (l)
+    claims.push_back(claim("La = 10, dx0 = 3a, z0_lead = 0.2h: partially stable axial distances", "about 2.5a to 3.5a",
+                           text("none partially stable of the line's " + std::to_string(l->runs) + " runs (" +
+                                std::to_string(l->stable) + " stable" +
+                                (l->stable ? ", at " + jsonNumber(l->stable_dx_min_a) + "a to " +
+                                                 jsonNumber(l->stable_dx_max_a) + "a"
+                                           : std::string()) +
+                                ")"),
+                           false, "each end within 0.3a"));
+  else
+    claims.push_back(claim("La = 10, dx0 = 3a, z0_lead = 0.2h: partially stable axial distances", "about 2.5a to 3.5a",
+                           text("the line has no run yet"), false, "each end within 0.3a", false));
   if (const auto* l = line(100, 3, 0.2); l && l->stable)
     claims.push_back(claim("La = 100, dx0 = 3a, z0_lead = 0.2h: captures end at one axial distance", "one distance",
                            "[" + jsonNumber(l->stable_dx_min_a) + ", " + jsonNumber(l->stable_dx_max_a) + "]",
-                           l->stable_dx_max_a - l->stable_dx_min_a <= 0.1, "stable dx_eq within 0.1a of each other"));
+                           l->stable_dx_max_a - l->stable_dx_min_a <= 0.1,
+                           "stable dx_eq within 0.1a of each other, over the line's " + std::to_string(l->runs) +
+                               " runs (" + std::to_string(l->stable) + " stable)"));
+  else
+    claims.push_back(claim("La = 100, dx0 = 3a, z0_lead = 0.2h: captures end at one axial distance", "one distance",
+                           text(l ? "no stable capture on the line's " + std::to_string(l->runs) + " runs"
+                                  : "the line has no run yet"),
+                           false, "stable dx_eq within 0.1a of each other", l != nullptr));
   o << ",\n \"paper_statements\": [";
   for (std::size_t i = 0; i < claims.size(); ++i) o << (i ? ",\n  " : "\n  ") << claims[i];
   o << "],\n \"runs_total\": " << runs.size() << "}\n";

@@ -53,7 +53,7 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
     c.partially_stable += o.c.stability == PairStability::PartiallyStable;
     ++c.by_type[std::size_t(index(t))];
     auto& ln = lines[{key(o.a), key(o.la), key(o.dx0_a), key(o.z0_lead_h)}];
-    if (ln.stable + ln.partially_stable == 0) {
+    if (ln.runs++ == 0) {
       ln.la = o.la, ln.dx0_a = o.dx0_a, ln.z0_lead_h = o.z0_lead_h, ln.a = o.a;
       ln.stable_dx_min_a = ln.partial_dx_min_a = INFINITY;
       ln.stable_dx_max_a = ln.partial_dx_max_a = -INFINITY;
@@ -100,7 +100,6 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
     s.la.push_back(l);
   }
   for (auto& [k, l] : lines) {
-    if (l.stable + l.partially_stable == 0) continue;
     if (!l.stable) l.stable_dx_min_a = l.stable_dx_max_a = NAN;
     if (!l.partially_stable) l.partial_dx_min_a = l.partial_dx_max_a = NAN;
     s.lines.push_back(l);
@@ -137,33 +136,91 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
     s.convergence.push_back(c);
   }
 
-  // Trends at the map resolution.
-  std::map<long long, std::map<long long, double>> frac_by_dx0;  // dx0 -> La -> fraction
-  std::map<long long, std::map<long long, double>> frac_by_la;   // La -> dx0 -> fraction
-  for (const auto& c : s.cells)
-    if (key(c.a) == key(s.mapA(c.la)) && c.decided) {
-      frac_by_dx0[key(c.dx0_a)][key(c.la)] = c.capture_fraction;
-      frac_by_la[key(c.la)][key(c.dx0_a)] = c.capture_fraction;
-    }
-  auto non_increasing = [](const std::map<long long, double>& m) {
+  // Trends at the map resolution, each over the starts its compared panels
+  // share (decided in all of them): like with like, on a partial map too.
+  auto non_increasing = [](const std::vector<std::pair<double, double>>& v) {
     double prev = INFINITY;
-    for (const auto& [k, v] : m) {
-      if (v > prev) return false;
-      prev = v;
+    for (const auto& [k, x] : v) {
+      if (x > prev) return false;
+      prev = x;
     }
     return true;
   };
-  for (const auto& [k, m] : frac_by_dx0) s.capture_falls_with_la = s.capture_falls_with_la && non_increasing(m);
-  for (const auto& [k, m] : frac_by_la) s.capture_falls_with_dx0 = s.capture_falls_with_dx0 && non_increasing(m);
-  std::map<long long, double> new_types, symmetry;
-  int partial_below = 0, partial_above = 0;
-  for (const auto& l : s.la) {
-    new_types[key(l.la)] = l.swap_capture + l.pass_capture;
-    if (l.mirror_pairs) symmetry[key(l.la)] = l.mirror_symmetry;
-    (l.la < 100 ? partial_below : partial_above) += l.partially_stable;
+  using Panel = std::map<std::pair<long long, long long>, const DuctPairOutcome*>;  // (z0_lead, z0_lag) -> outcome
+  std::map<long long, std::map<long long, Panel>> by_dx0_la, by_la_dx0;  // decided outcomes at the map resolution
+  for (const auto& [k, o] : at_map) {
+    if (!o->c.decided) continue;
+    const auto& [la, dx0, zl, zg] = k;
+    by_dx0_la[dx0][la][{zl, zg}] = o;
+    by_la_dx0[la][dx0][{zl, zg}] = o;
   }
-  s.new_types_fall_with_la = non_increasing(new_types);
-  s.symmetry_grows_as_la_falls = non_increasing(symmetry);
+  // The starts decided in every panel of `group`, and each panel's capture fraction over them.
+  auto compare = [&](long long group, const std::map<long long, Panel>& panels, int& total) {
+    PairMapStatements::Compared c;
+    c.group = double(group) * 1e-6;
+    if (panels.size() < 2) return c;
+    std::vector<std::pair<long long, long long>> common;
+    for (const auto& [start, o] : panels.begin()->second) {
+      bool everywhere = true;
+      for (const auto& [k, p] : panels) everywhere = everywhere && p.count(start);
+      if (everywhere) common.push_back(start);
+    }
+    c.starts = int(common.size());
+    if (common.empty()) return c;
+    total += c.starts;
+    for (const auto& [k, p] : panels) {
+      int caps = 0;
+      for (const auto& st : common) caps += isCapture(p.at(st)->c.type);
+      c.values.emplace_back(double(k) * 1e-6, double(caps) / double(common.size()));
+    }
+    return c;
+  };
+  for (const auto& [dx0, panels] : by_dx0_la) {
+    auto c = compare(dx0, panels, s.la_trend_starts);
+    if (!c.starts) continue;
+    s.capture_falls_with_la = s.capture_falls_with_la && non_increasing(c.values);
+    s.la_trend.push_back(c);
+  }
+  for (const auto& [la, panels] : by_la_dx0) {
+    auto c = compare(la, panels, s.dx0_trend_starts);
+    if (!c.starts) continue;
+    s.capture_falls_with_dx0 = s.capture_falls_with_dx0 && non_increasing(c.values);
+    s.dx0_trend.push_back(c);
+  }
+  // The new types and the mirror symmetry over the (dx0, start)s decided at every La.
+  std::map<std::tuple<long long, long long, long long>, int> seen;  // (dx0, z0_lead, z0_lag) -> how many La
+  for (const auto& [la, panels] : by_la_dx0)
+    for (const auto& [dx0, p] : panels)
+      for (const auto& [start, o] : p) ++seen[{dx0, start.first, start.second}];
+  const int n_la = int(by_la_dx0.size());
+  if (n_la >= 2) {
+    for (const auto& [k, n] : seen) s.new_types_starts += n == n_la;
+    std::vector<std::pair<double, double>> types, symmetry;
+    for (const auto& [la, panels] : by_la_dx0) {
+      int count = 0, pairs = 0, alike = 0;
+      for (const auto& [dx0, p] : panels)
+        for (const auto& [start, o] : p) {
+          if (seen[{dx0, start.first, start.second}] != n_la) continue;
+          count += o->c.type == PairType::SwapCapture || o->c.type == PairType::PassCapture;
+          if (start.second <= 0) continue;
+          const auto m = p.find({start.first, -start.second});
+          if (m == p.end() || seen[{dx0, start.first, -start.second}] != n_la) continue;
+          ++pairs;
+          alike += isCapture(o->c.type) == isCapture(m->second->c.type);
+        }
+      types.emplace_back(double(la) * 1e-6, count);
+      s.new_types_common.emplace_back(double(la) * 1e-6, count);
+      if (pairs) {
+        symmetry.emplace_back(double(la) * 1e-6, double(alike) / pairs);
+        s.symmetry_common.emplace_back(double(la) * 1e-6, double(alike) / pairs);
+      }
+      s.symmetry_mirror_pairs = pairs;  // the same pairs at every La
+    }
+    s.new_types_fall_with_la = non_increasing(types);
+    s.symmetry_grows_as_la_falls = non_increasing(symmetry);
+  }
+  int partial_below = 0, partial_above = 0;
+  for (const auto& l : s.la) (l.la < 100 ? partial_below : partial_above) += l.partially_stable;
   s.partially_stable_only_below_100 = partial_above == 0 && partial_below > 0;
   return s;
 }

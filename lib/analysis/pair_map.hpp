@@ -46,7 +46,7 @@ struct PairMapLa {
 // A line of Fig. 8: La, dx0 and z0_lead fixed, z0_lag varied.
 struct PairMapLine {
   double la = 0, dx0_a = 0, z0_lead_h = 0, a = 0;
-  int stable = 0, partially_stable = 0;
+  int runs = 0, stable = 0, partially_stable = 0;
   double stable_dx_min_a = 0, stable_dx_max_a = 0;    // |dx_eq| over the stable captures
   double partial_dx_min_a = 0, partial_dx_max_a = 0;  // |dx| over the partially stable ones' last windows
 };
@@ -72,12 +72,32 @@ struct PairMapStatements {
   std::vector<PairMapLine> lines;  // ascending (a, La, dx0, z0_lead)
   std::vector<PairConvergence> convergence;  // starts run at more than one resolution
   int undecided = 0;
-  // The paper's trends (§4.2), evaluated on the resolution with the most runs:
+  // The paper's trends (§4.2), each La at its map resolution. A trend
+  // compares like with like: only the starts decided in every panel it
+  // compares (a map still being run, or one with failed runs, is judged on
+  // the starts all its compared panels share; a complete map on all). The
+  // *_starts counts say how many starts each trend stands on (0: it has
+  // nothing to compare, and its bool stays true but means nothing).
   bool capture_falls_with_la = true;    // for each dx0: capture fraction non-increasing in La
   bool capture_falls_with_dx0 = true;   // for each La: non-increasing in dx0
   bool new_types_fall_with_la = true;   // swap & capture + pass & capture counts non-increasing in La
   bool partially_stable_only_below_100 = true;  // none at La >= 100, some below
-  bool symmetry_grows_as_la_falls = true;       // mirror_symmetry non-increasing in La
+  bool symmetry_grows_as_la_falls = true;       // mirror symmetry non-increasing in La
+  int la_trend_starts = 0;      // (dx0, start) pairs compared across two or more La
+  int dx0_trend_starts = 0;     // (La, start) pairs compared across two or more dx0
+  int new_types_starts = 0;     // (dx0, start) decided at every La (the new types' counts)
+  int symmetry_mirror_pairs = 0;  // mirror pairs decided at every La
+  // The compared numbers, for the summary's text: per dx0 the La -> capture
+  // fraction over the common starts (and their count); per La the new types'
+  // count and the mirror symmetry over theirs.
+  struct Compared {
+    double group = 0;                        // dx0 (La trend) or La (dx0 trend)
+    int starts = 0;
+    std::vector<std::pair<double, double>> values;  // (La or dx0, fraction)
+  };
+  std::vector<Compared> la_trend, dx0_trend;
+  std::vector<std::pair<double, int>> new_types_common;     // La -> swap & capture + pass & capture
+  std::vector<std::pair<double, double>> symmetry_common;   // La -> share of mirror pairs alike
   double map_a = 0;                      // that resolution (the most runs over all La)
   // Each La's map resolution: its own most common a (ties: the finer). Fig. 7
   // runs La = 1 at a = 12, where La = 10 and 100 run at a = 8.

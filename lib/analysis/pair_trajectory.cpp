@@ -1,5 +1,7 @@
 #include "analysis/pair_trajectory.hpp"
 
+#include "analysis/oscillation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +31,9 @@ void PairCriteria::validate() const {
   need(h_over_a > 0 && std::isfinite(h_over_a), "h_over_a", "must be > 0");
   need(interaction_range_h > 0 && interaction_range_h * h_over_a < scatter_distance_a, "interaction_range_h",
        "must be > 0 and below the scatter distance");
+  need(converge_window > 0 && std::isfinite(converge_window), "converge_window", "must be > 0 advection times");
+  need(converge_min_swing_a > 0 && std::isfinite(converge_min_swing_a), "converge_min_swing_a", "must be > 0");
+  need(converge_band_a >= 0 && std::isfinite(converge_band_a), "converge_band_a", "must be >= 0");
 }
 
 const char* name(PairType t) {
@@ -63,6 +68,70 @@ bool passed_any(const PairSeries& s, double offset, const PairCriteria& c) {
   for (std::size_t i = 0; i < s.t.size(); ++i)
     if (s.x_lead_a[i] - s.x_lag_a[i] - offset < -c.pass_margin_a) return true;
   return false;
+}
+
+// The paper's stable pairs converge (Table 3): a pair still ringing at its
+// maximum length, |dx| oscillating about a constant with a decaying
+// amplitude, is stable though the speed rule has not yet called it settled
+// (PairCriteria::converge_window). Fills r and returns true when it is.
+bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const PairCriteria& c, PairClass& r) {
+  const double t_from = s.t.back() - c.converge_window;
+  Curve tail;
+  for (std::size_t i = 0; i < s.t.size(); ++i)
+    if (s.t[i] >= t_from) tail.x.push_back(s.t[i]), tail.y.push_back(std::fabs(dx[i]));
+  if (tail.x.size() < 3) return false;
+  double sl = 0, sg = 0, sd = 0, m = 0;
+  for (std::size_t i = 0; i < s.t.size(); ++i)
+    if (s.t[i] >= s.t.back() - c.settle_window) sl += s.z_lead_h[i], sg += s.z_lag_h[i], sd += std::fabs(dx[i]), m += 1;
+  auto band = [&](auto value) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < s.t.size(); ++i)
+      if (s.t[i] >= t_from) lo = std::min(lo, value(i)), hi = std::max(hi, value(i));
+    return hi - lo;
+  };
+  const double band_dx = band([&](std::size_t i) { return std::fabs(dx[i]); });
+  const double band_z = std::max(band([&](std::size_t i) { return c.h_over_a * s.z_lead_h[i]; }),
+                                 band([&](std::size_t i) { return c.h_over_a * s.z_lag_h[i]; }));
+  char buf[240];
+  if (std::max(band_dx, band_z) <= c.converge_band_a) {
+    r.stability = PairStability::Stable;
+    r.converging = true;
+    r.dx_eq_a = std::copysign(sd / m, dx.back());
+    r.z_lead_eq_h = sl / m;
+    r.z_lag_eq_h = sg / m;
+    std::snprintf(buf, sizeof buf,
+                  "converged at the end: |dx| and z within %.3g a and %.3g a over the last %.4g t_ad (band %.3g a), "
+                  "|dx| = %.4g a",
+                  band_dx, band_z, c.converge_window, c.converge_band_a, sd / m);
+    r.reason = buf;
+    return true;
+  }
+  const auto extrema = findExtrema(tail, c.converge_min_swing_a);
+  if (extrema.size() < 4) return false;
+  DampingFit fit;
+  try {
+    fit = fitDamping(extrema, 0);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  // Significantly damped, and by at least half over the window (an undamped
+  // ring fits gamma ~ 0 with a tiny error on clean data).
+  if (!fit.converged || !(fit.gamma > 3 * fit.gamma_err) || !(fit.gamma * c.converge_window >= std::log(2.0)) ||
+      !std::isfinite(fit.y_eq))
+    return false;
+  r.stability = PairStability::Stable;
+  r.converging = true;
+  r.converge_gamma = fit.gamma;
+  r.converge_gamma_err = fit.gamma_err;
+  r.dx_eq_a = std::copysign(fit.y_eq, dx.back());
+  r.z_lead_eq_h = sl / m;
+  r.z_lag_eq_h = sg / m;
+  std::snprintf(buf, sizeof buf,
+                "converging at the end: |dx| rings about %.4g a, its amplitude decaying at %.3g +- %.2g per t_ad "
+                "(%d extrema over the last %.4g t_ad)",
+                fit.y_eq, fit.gamma, fit.gamma_err, fit.points, c.converge_window);
+  r.reason = buf;
+  return true;
 }
 }  // namespace
 
@@ -204,6 +273,7 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
     return r;
   }
   r.type = capture;
+  if (convergingAtEnd(s, dx, c, r)) return r;
   r.stability = PairStability::PartiallyStable;
   r.reason = fmt("bounded, not settled at the end: |dx| in [%.4g, %.4g] a over the last window", r.tail_dx_min_a,
                  r.tail_dx_max_a);

@@ -45,6 +45,24 @@ struct PairCriteria {
   // (exp(-pi x / 2h) in Stokes flow between plates). Captured pairs end at
   // 2.5-3.5a = 1-1.4h (paper Fig. 8).
   double interaction_range_h = 2;
+  // Converging at the end (the paper's "stable": the distance "becomes
+  // constant after some time", Table 3): a pair not yet settled at its
+  // maximum length whose |dx| still rings about a constant with a decaying
+  // amplitude. Over the last converge_window t_ad, the extrema of |dx|
+  // (swings of at least converge_min_swing_a) are fitted with
+  // A exp(-gamma (t - t0)) + dx_eq (analysis/oscillation.hpp, fitDamping):
+  // converging when there are at least 4, gamma exceeds 3 standard errors
+  // and the amplitude halves or more over the window (gamma W >= ln 2:
+  // La = 90 pairs ring at gamma = 5.6e-3, set C's at 3.3e-3; fig09, fig14
+  // READMEs). A bounded pair that wanders, drifts or rings undamped is
+  // partially stable. Also converged: |dx| and both z stay within a band
+  // of converge_band_a (z in units of a) over that window, a constant up to
+  // the jitter the lattice leaves in the capsules' centroids (+-0.001a at
+  // a = 8, where the speed rule between outputs 2 t_ad apart can fail for
+  // ever: Fig. 9's La = 36 and 125 pairs at 2000 t_ad, fig09 README).
+  double converge_window = 500;
+  double converge_min_swing_a = 0.005;
+  double converge_band_a = 0.005;
   void validate() const;          // throws std::invalid_argument naming the field
 };
 
@@ -78,6 +96,11 @@ struct PairClass {
   // trend, to say how far a pair is from settled or how widely a partially
   // stable one wanders.
   double tail_dx_mean_a = 0, tail_dx_min_a = 0, tail_dx_max_a = 0, tail_dx_slope = 0;  // a; a per t_ad
+  // Stable because converging at the end (not settled by the speed rule):
+  // the fit's damping rate (per t_ad) and its standard error; dx_eq_a is
+  // then the fitted constant, z_*_eq_h the last window's means.
+  bool converging = false;
+  double converge_gamma = 0, converge_gamma_err = 0;
   std::string reason;          // one line: what decided it
 };
 
@@ -85,7 +108,7 @@ struct PairClass {
 // an undecided answer means "not yet": scatter is decided when the distance
 // reaches scatter_distance_a, a capture when it has settled. With at_end =
 // true (the run reached its maximum length) a pair still within reach is a
-// capture, partially stable unless settled (a pair settled or bounded beyond
+// capture, partially stable unless settled or converging (a pair settled or bounded beyond
 // the interaction range is a scatter, frozen_apart); its type stays Undecided only
 // when the axial distance is still growing to a new maximum over the last
 // window (it may yet scatter), or the series is shorter than one window.

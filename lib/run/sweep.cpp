@@ -527,6 +527,9 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
       e.state = "running elsewhere";
       continue;
     }
+    const bool selected = opt.only.empty() || std::any_of(opt.only.begin(), opt.only.end(), [&](const std::string& p) {
+                            return fnmatch(p.c_str(), e.row.name.c_str(), 0) == 0;
+                          });
     if (!fs::exists(e.dir)) {
       e.state = "missing";
     } else {
@@ -537,7 +540,9 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
       }
       const bool same = readText(sceneCopyPath(e.dir)) == e.row.scene_text && fs::exists(overridesPath(e.dir)) &&
                         sameOverrides(readOverrides(e.dir), e.row.overrides);
-      if (opt.list) {
+      // A row --only leaves out is read, not touched: a stale one stays where
+      // it is (reported stale, not finished) until a sweep that selects it.
+      if (opt.list || !selected) {
         if (!same && e.state != "missing") e.state = "stale (" + e.state + ")";
       } else if (e.state == "missing" || e.state == "unreadable") {
         moveAside(out, e, e.state == "missing" ? "no series.h5 (the run never started)" : "series.h5 unreadable");
@@ -547,9 +552,6 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
         moveAside(out, e, "interrupted without a checkpoint");
       }
     }
-    const bool selected = opt.only.empty() || std::any_of(opt.only.begin(), opt.only.end(), [&](const std::string& p) {
-                            return fnmatch(p.c_str(), e.row.name.c_str(), 0) == 0;
-                          });
     if (e.state == "finished") e.action = "reused";
     else if (!selected) e.action = "";
     else if (e.state == "interrupted") e.action = "resume";

@@ -11,7 +11,8 @@
 // A run directory whose recorded scene text or overrides differ from the row's
 // (tier + row overrides, compared key by key, the last setting of a key wins)
 // is moved aside to OUT/.stale/<name> and started again, so changing a tier or
-// a row re-runs exactly the runs it changes. Runs are child processes of the
+// a row re-runs exactly the runs it changes (a row --only leaves out is not
+// touched: it stays where it is, reported stale). Runs are child processes of the
 // same executable, `jobs` at a time (one OpenMP thread each when jobs > 1).
 // Each run is locked (OUT/.locks/NAME.lock) while it is planned and while it
 // runs, so a sweep, a scheduler's tasks (--task) and a second sweep never run

@@ -71,6 +71,16 @@ TEST(PairMap, CountsPanelsAndChecksThePapersTrends) {
   EXPECT_DOUBLE_EQ(s.la[0].mirror_symmetry, 1.0);
   EXPECT_DOUBLE_EQ(s.la[1].mirror_symmetry, 0.5);
   EXPECT_TRUE(s.symmetry_grows_as_la_falls);
+  // A complete map: every trend stands on all its starts.
+  EXPECT_EQ(s.la_trend_starts, 8);   // 4 starts x 2 dx0, each at both La
+  EXPECT_EQ(s.dx0_trend_starts, 8);  // 4 starts x 2 La, each at both dx0
+  EXPECT_EQ(s.new_types_starts, 8);
+  EXPECT_EQ(s.symmetry_mirror_pairs, 4);
+  ASSERT_EQ(s.la_trend.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.la_trend[1].group, 5);
+  ASSERT_EQ(s.la_trend[1].values.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.la_trend[1].values[0].second, 0.5);  // La = 1 at 5a
+  EXPECT_DOUBLE_EQ(s.la_trend[1].values[1].second, 0.0);  // La = 100 at 5a
   // Fig. 8 line (La = 1, 3a, z0_lead = 0.2): partially stable one at zg = -0.2 (dx 2.55 +- 0.4).
   bool found = false;
   for (const auto& l : s.lines)
@@ -100,6 +110,55 @@ TEST(PairMap, FlagsTrendsThatDoNotHold) {
   EXPECT_FALSE(s.capture_falls_with_dx0);
   EXPECT_FALSE(s.new_types_fall_with_la);
   EXPECT_FALSE(s.partially_stable_only_below_100);
+}
+
+TEST(PairMap, JudgesAPartialMapOnTheStartsItsPanelsShare) {
+  // A map still being run: La = 100 at 5a has one run so far, z0_lag = -0.2h,
+  // a capture. Over all runs La = 100 would capture more than La = 1 at 5a
+  // (1.0 against 0.5) and break the trend; over the one start both have, La = 1
+  // captures too (1.0 against 1.0), and the trend holds.
+  auto v = syntheticMap();
+  std::vector<DuctPairOutcome> partial;
+  for (const auto& o : v)
+    if (!(o.la == 100 && o.dx0_a == 5 && o.z0_lag_h != -0.2)) partial.push_back(o);
+  for (auto& o : partial)
+    if (o.la == 100 && o.dx0_a == 5) o.c.type = PairType::Capture, o.c.stability = PairStability::Stable;
+  const auto s = summarisePairMap(partial);
+  EXPECT_TRUE(s.capture_falls_with_la);
+  ASSERT_EQ(s.la_trend.size(), 2u);
+  EXPECT_EQ(s.la_trend[0].starts, 4);  // 3a: all four at both La
+  EXPECT_EQ(s.la_trend[1].starts, 1);  // 5a: the one start La = 100 has
+  EXPECT_DOUBLE_EQ(s.la_trend[1].values[0].second, 1.0);
+  EXPECT_DOUBLE_EQ(s.la_trend[1].values[1].second, 1.0);
+  EXPECT_EQ(s.la_trend_starts, 5);
+  // La = 100 over dx0: 3a's four starts against 5a's one; the common start (-0.2h) captures at both.
+  EXPECT_EQ(s.dx0_trend_starts, 4 + 1);
+  // The new types over the five (dx0, start)s both La have; the mirror pairs: (0.2, 0.4) at 3a only.
+  EXPECT_EQ(s.new_types_starts, 5);
+  EXPECT_EQ(s.symmetry_mirror_pairs, 2);
+  // Fig. 8's lines count their runs, captures or not.
+  for (const auto& l : s.lines) {
+    if (l.la == 100 && l.dx0_a == 5) {
+      EXPECT_EQ(l.runs, 1);
+    }
+  }
+}
+
+TEST(PairMap, ATrendWithNothingToCompareStandsOnNoStarts) {
+  // One La only: no La trend, no new-types or symmetry comparison.
+  std::vector<DuctPairOutcome> v;
+  for (const auto& o : syntheticMap())
+    if (o.la == 100) v.push_back(o);
+  const auto s = summarisePairMap(v);
+  EXPECT_EQ(s.la_trend_starts, 0);
+  EXPECT_TRUE(s.la_trend.empty());
+  EXPECT_EQ(s.new_types_starts, 0);
+  EXPECT_EQ(s.symmetry_mirror_pairs, 0);
+  EXPECT_EQ(s.dx0_trend_starts, 8 / 2);  // La = 100 at 3a and 5a: four starts each
+  // La = 100 at 5a scatters everywhere, 3a captures half: one line per (La, dx0), its runs counted.
+  ASSERT_EQ(s.lines.size(), 2u);
+  EXPECT_EQ(s.lines[1].runs, 4);
+  EXPECT_EQ(s.lines[1].stable, 0);
 }
 
 TEST(PairMap, ComparesTheSameStartAcrossResolutions) {

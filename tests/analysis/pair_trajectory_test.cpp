@@ -204,6 +204,65 @@ TEST(PairTrajectory, PartiallyStableOnlyAtTheEnd) {
   EXPECT_NEAR(r.tail_dx_mean_a, 3 - 0.8 * 40 / (2 * kPi) / 100, 2e-3);
 }
 
+TEST(PairTrajectory, StableWhenStillRingingDownAtTheEnd) {
+  // A damped ring about 2.95a (period 140, e-folding 300 t_ad, as the La = 100
+  // map pairs): at 1000 t_ad its amplitude is 0.036a, its speed 1.6e-3 a per
+  // t_ad, so the speed rule has not settled it; it converges all the same.
+  auto ring = [](double t, double e, double A) { return damped(t, e, A, 300, 140); };
+  const auto s = pair([&](double t) { return ring(t, 2.95, 1.0); }, [&](double t) { return ring(t, 0.287, 0.05); },
+                      [&](double t) { return ring(t, -0.287, -0.05); }, 1000);
+  EXPECT_FALSE(classifyPair(s, criteria(), false).decided);  // not settled by speed
+  const auto r = classifyPair(s, criteria(), true);
+  EXPECT_EQ(r.type, PairType::Capture);
+  EXPECT_EQ(r.stability, PairStability::Stable);
+  EXPECT_TRUE(r.converging);
+  EXPECT_NEAR(r.dx_eq_a, 2.95, 0.005);
+  EXPECT_NEAR(r.converge_gamma, 1.0 / 300, 0.1 / 300);
+  EXPECT_NEAR(r.z_lead_eq_h, 0.287, 0.01);
+  EXPECT_NEAR(r.z_lag_eq_h, -0.287, 0.01);
+}
+
+TEST(PairTrajectory, ConstantUpToTheLatticeJitterIsStable) {
+  // Fig. 9's La = 36 pair at 2000 t_ad: 2.631a with a jitter of +-0.0015a
+  // every few outputs (faster than the speed rule's 1e-4 a per t_ad between
+  // outputs 2 t_ad apart allows), z constant to 1e-4 h.
+  PairCriteria crit = criteria();
+  crit.settle_speed_a = 1e-4, crit.settle_window = 200;
+  auto jitter = [](double t) { return 0.0015 * std::sin(2 * kPi * t / 7.3); };
+  const auto s = pair([&](double t) { return 2.631 + jitter(t); }, [&](double t) { return 0.1867 + 0.04 * jitter(t); },
+                      [&](double t) { return -0.1881 - 0.04 * jitter(t); }, 2000, 2.0);
+  EXPECT_FALSE(classifyPair(s, crit, false).decided);
+  const auto r = classifyPair(s, crit, true);
+  EXPECT_EQ(r.stability, PairStability::Stable);
+  EXPECT_TRUE(r.converging);
+  EXPECT_NEAR(r.dx_eq_a, 2.631, 5e-4);
+  // The same with a slow lateral drift of 0.004a over the window's 500 t_ad on
+  // top: still within the band; with 0.008a it is not (Fig. 9's La = 20 pair
+  // drifts 0.006a towards the centreline: partially stable).
+  for (double drift_a : {0.004, 0.008}) {
+    const auto d = pair([&](double t) { return 2.631 + jitter(t); },
+                        [&](double t) { return 0.1867 - drift_a / 2.5 * t / 500; }, [&](double) { return -0.1881; }, 2000, 2.0);
+    EXPECT_EQ(classifyPair(d, crit, true).stability,
+              drift_a < 0.005 ? PairStability::Stable : PairStability::PartiallyStable) << drift_a;
+  }
+}
+
+TEST(PairTrajectory, BoundedButNotConvergingStaysPartiallyStable) {
+  const auto crit = criteria();
+  auto z = [](double) { return 0.0; };
+  // A growing ring, a slow wander (fewer than four extrema in the window) and
+  // a ring that decays too slowly to halve over the window (e-folding 1000 t_ad).
+  const auto growing = pair([](double t) { return 3 + 0.05 * std::exp(t / 800) * std::sin(2 * kPi * t / 140); }, z, z, 1000);
+  const auto wander = pair([](double t) { return 3 + 0.3 * std::sin(2 * kPi * t / 700); }, z, z, 1000);
+  const auto slow = pair([](double t) { return damped(t, 3, 0.5, 1000, 140); }, z, z, 1000);
+  for (const auto* s : {&growing, &wander, &slow}) {
+    const auto r = classifyPair(*s, crit, true);
+    EXPECT_EQ(r.type, PairType::Capture);
+    EXPECT_EQ(r.stability, PairStability::PartiallyStable) << r.reason;
+    EXPECT_FALSE(r.converging);
+  }
+}
+
 TEST(PairTrajectory, UndecidedWhileStillSeparatingOrTooShort) {
   // Slowly separating (0.004 a per t_ad, 7a at t = 1000): it may scatter yet.
   const auto s = pair([](double t) { return 3 + 0.004 * t; }, [](double) { return 0.2; }, [](double) { return 0.3; }, 1000);

@@ -9,7 +9,7 @@
 set -u
 sp="$1"
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+trap '[ -n "$KEEP" ] || rm -rf "$work"' EXIT
 fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
 attr() { h5dump -a "$2" "$1/series.h5" 2>/dev/null | sed -n 's/^ *(0): //p' | tr -d '"'; }
@@ -134,6 +134,12 @@ check "[post] with_failed: post-processing over a failed run, exit 0" \
 "$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/only" --only 'r[13]' > "$work/log10" 2>&1; rc=$?
 check "--only: the selected rows run, the others are left missing, exit 0, no post-processing" \
   '[ $rc -eq 0 ] && [ "$(state "$work/only")" = "r1=finished r2=missing r3=finished" ] && grep -q "post-processing skipped" "$work/log10"'
+# A changed tier: a sweep whose --only leaves a stale row out does not touch it.
+sed 's/^t = \["capsule.0.Ca=0.1[0-9]*"\]/t = ["capsule.0.Ca=0.12"]/' "$work/fig/sweep.toml" > "$work/fig/changed.toml"
+r3=$(md5sum < "$work/only/r3/series.h5")
+"$sp" sweep "$work/fig/changed.toml" --tier t --out "$work/only" --only 'r2' > "$work/log10b" 2>&1; rc=$?
+check "--only: a stale row left out stays in place, unmoved, reported stale" \
+  '[ $rc -eq 0 ] && [ "$r3" = "$(md5sum < "$work/only/r3/series.h5")" ] && [ ! -e "$work/only/.stale/r3" ] && grep -q "starting r2" "$work/log10b" && ! grep -q "r3" <(grep "starting\|moved" "$work/log10b") && grep -q "\"name\": \"r3\", \"state\": \"stale" "$work/only/sweep_status.json"'
 msg=$("$sp" sweep "$work/fig/sweep.toml" --tier t --out "$work/only" --only 'r1,' 2>&1); rc=$?
 check "--only with an empty pattern: exit 2, named" '[ $rc -eq 2 ] && grep -q -- "--only: an empty pattern" <<<"$msg"'
 
