@@ -302,24 +302,23 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   else
     claims.push_back(claim("La = 1, dx0 = 3a: share of starts that capture", "about 0.9", text("no La = 1, dx0 = 3a run yet"),
                            false, "within 0.1 of 0.9", false));
-  {
-    std::string ours = st.capture_falls_with_la ? "yes" : "no";
-    for (const auto& c : st.la_trend)
-      ours += "; dx0 = " + jsonNumber(c.group) + "a: " + listed("La", c.values) + " (" + std::to_string(c.starts) +
-              " common starts)";
-    claims.push_back(claim("capture grows more likely as La falls (each dx0)", "yes", text(ours), st.capture_falls_with_la,
-                           "capture fraction non-increasing in La in every dx0, over the starts decided at every La",
-                           st.la_trend_starts > 0));
-  }
-  {
-    std::string ours = st.capture_falls_with_dx0 ? "yes" : "no";
-    for (const auto& c : st.dx0_trend)
-      ours += "; La = " + jsonNumber(c.group) + ": " + listed("dx0/a", c.values) + " (" + std::to_string(c.starts) +
-              " common starts)";
-    claims.push_back(claim("capture grows more likely as dx0 falls (each La)", "yes", text(ours), st.capture_falls_with_dx0,
-                           "capture fraction non-increasing in dx0 at every La, over the starts decided at every dx0",
-                           st.dx0_trend_starts > 0));
-  }
+  // A capture trend: yes/no, then each compared group's fractions over its common starts.
+  const auto trend = [&](bool holds, const std::vector<PairMapStatements::Compared>& groups, const std::string& group,
+                         const std::string& unit, const std::string& label) {
+    std::string ours = holds ? "yes" : "no";
+    for (const auto& c : groups)
+      ours += "; " + group + " = " + jsonNumber(c.group) + unit + ": " + listed(label, c.values) + " (" +
+              std::to_string(c.starts) + " common starts)";
+    return text(ours);
+  };
+  claims.push_back(claim("capture grows more likely as La falls (each dx0)", "yes",
+                         trend(st.capture_falls_with_la, st.la_trend, "dx0", "a", "La"), st.capture_falls_with_la,
+                         "capture fraction non-increasing in La in every dx0, over the starts decided at every La",
+                         st.la_trend_starts > 0));
+  claims.push_back(claim("capture grows more likely as dx0 falls (each La)", "yes",
+                         trend(st.capture_falls_with_dx0, st.dx0_trend, "La", "", "dx0/a"), st.capture_falls_with_dx0,
+                         "capture fraction non-increasing in dx0 at every La, over the starts decided at every dx0",
+                         st.dx0_trend_starts > 0));
   {
     std::vector<std::pair<double, double>> v;
     for (const auto& [la, n] : st.new_types_common) v.emplace_back(la, n);
