@@ -195,29 +195,28 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
   const int n_la = int(by_la_dx0.size());
   if (n_la >= 2) {
     for (const auto& [k, n] : seen) s.new_types_starts += n == n_la;
-    std::vector<std::pair<double, double>> types, symmetry;
+    const auto common = [&](long long dx0, long long zl, long long zg) {
+      const auto it = seen.find({dx0, zl, zg});
+      return it != seen.end() && it->second == n_la;
+    };
     for (const auto& [la, panels] : by_la_dx0) {
       int count = 0, pairs = 0, alike = 0;
       for (const auto& [dx0, p] : panels)
         for (const auto& [start, o] : p) {
-          if (seen[{dx0, start.first, start.second}] != n_la) continue;
+          if (!common(dx0, start.first, start.second)) continue;
           count += o->c.type == PairType::SwapCapture || o->c.type == PairType::PassCapture;
           if (start.second <= 0) continue;
           const auto m = p.find({start.first, -start.second});
-          if (m == p.end() || seen[{dx0, start.first, -start.second}] != n_la) continue;
+          if (m == p.end() || !common(dx0, start.first, -start.second)) continue;
           ++pairs;
           alike += isCapture(o->c.type) == isCapture(m->second->c.type);
         }
-      types.emplace_back(double(la) * 1e-6, count);
       s.new_types_common.emplace_back(double(la) * 1e-6, count);
-      if (pairs) {
-        symmetry.emplace_back(double(la) * 1e-6, double(alike) / pairs);
-        s.symmetry_common.emplace_back(double(la) * 1e-6, double(alike) / pairs);
-      }
+      if (pairs) s.symmetry_common.emplace_back(double(la) * 1e-6, double(alike) / pairs);
       s.symmetry_mirror_pairs = pairs;  // the same pairs at every La
     }
-    s.new_types_fall_with_la = non_increasing(types);
-    s.symmetry_grows_as_la_falls = non_increasing(symmetry);
+    s.new_types_fall_with_la = non_increasing({s.new_types_common.begin(), s.new_types_common.end()});
+    s.symmetry_grows_as_la_falls = non_increasing(s.symmetry_common);
   }
   int partial_below = 0, partial_above = 0;
   for (const auto& l : s.la) (l.la < 100 ? partial_below : partial_above) += l.partially_stable;

@@ -80,9 +80,17 @@ bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const P
   for (std::size_t i = 0; i < s.t.size(); ++i)
     if (s.t[i] >= t_from) tail.x.push_back(s.t[i]), tail.y.push_back(std::fabs(dx[i]));
   if (tail.x.size() < 3) return false;
-  double sl = 0, sg = 0, sd = 0, m = 0;
-  for (std::size_t i = 0; i < s.t.size(); ++i)
-    if (s.t[i] >= s.t.back() - c.settle_window) sl += s.z_lead_h[i], sg += s.z_lag_h[i], sd += std::fabs(dx[i]), m += 1;
+  // Stable at dx_eq (|dx| signed as at the end), z the last settle window's means.
+  const auto accept = [&](double dx_eq_abs) {
+    double sl = 0, sg = 0, m = 0;
+    for (std::size_t i = 0; i < s.t.size(); ++i)
+      if (s.t[i] >= s.t.back() - c.settle_window) sl += s.z_lead_h[i], sg += s.z_lag_h[i], m += 1;
+    r.stability = PairStability::Stable;
+    r.converging = true;
+    r.dx_eq_a = std::copysign(dx_eq_abs, dx.back());
+    r.z_lead_eq_h = sl / m;
+    r.z_lag_eq_h = sg / m;
+  };
   auto band = [&](auto value) {
     double lo = INFINITY, hi = -INFINITY;
     for (std::size_t i = 0; i < s.t.size(); ++i)
@@ -94,15 +102,11 @@ bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const P
                                  band([&](std::size_t i) { return c.h_over_a * s.z_lag_h[i]; }));
   char buf[240];
   if (std::max(band_dx, band_z) <= c.converge_band_a) {
-    r.stability = PairStability::Stable;
-    r.converging = true;
-    r.dx_eq_a = std::copysign(sd / m, dx.back());
-    r.z_lead_eq_h = sl / m;
-    r.z_lag_eq_h = sg / m;
+    accept(r.tail_dx_mean_a);  // the last settle window's mean |dx|
     std::snprintf(buf, sizeof buf,
                   "converged at the end: |dx| and z within %.3g a and %.3g a over the last %.4g t_ad (band %.3g a), "
                   "|dx| = %.4g a",
-                  band_dx, band_z, c.converge_window, c.converge_band_a, sd / m);
+                  band_dx, band_z, c.converge_window, c.converge_band_a, r.tail_dx_mean_a);
     r.reason = buf;
     return true;
   }
@@ -119,13 +123,9 @@ bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const P
   if (!fit.converged || !(fit.gamma > 3 * fit.gamma_err) || !(fit.gamma * c.converge_window >= std::log(2.0)) ||
       !std::isfinite(fit.y_eq))
     return false;
-  r.stability = PairStability::Stable;
-  r.converging = true;
+  accept(fit.y_eq);
   r.converge_gamma = fit.gamma;
   r.converge_gamma_err = fit.gamma_err;
-  r.dx_eq_a = std::copysign(fit.y_eq, dx.back());
-  r.z_lead_eq_h = sl / m;
-  r.z_lag_eq_h = sg / m;
   std::snprintf(buf, sizeof buf,
                 "converging at the end: |dx| rings about %.4g a, its amplitude decaying at %.3g +- %.2g per t_ad "
                 "(%d extrema over the last %.4g t_ad)",
