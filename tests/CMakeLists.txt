@@ -26,6 +26,7 @@ softpair_test(coupling_immersed_boundary_test coupling/immersed_boundary_test.cp
 softpair_test(perf_bandwidth_test perf/bandwidth_test.cpp)
 softpair_test(perf_bench_test perf/bench_test.cpp)
 softpair_test(io_hdf5_series_test io/hdf5_series_test.cpp)
+softpair_test(io_checkpoint_test io/checkpoint_test.cpp)
 softpair_test(scene_scene_test scene/scene_test.cpp)
 softpair_test(run_capsule_flow_test run/capsule_flow_test.cpp)
 softpair_test(run_sweep_test run/sweep_test.cpp)

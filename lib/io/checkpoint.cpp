@@ -15,7 +15,8 @@
 namespace softpair::io {
 
 namespace {
-constexpr char kMagic[16] = "SOFTPAIR-CKPT-1";
+constexpr char kMagic[16] = "SOFTPAIR-CKPT-2";
+constexpr char kMagicV1[16] = "SOFTPAIR-CKPT-1";  // before the file copies (session 16)
 
 template <class T>
 void put(std::string& b, const T& v) {
@@ -67,7 +68,9 @@ void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const 
   std::string b;
   std::size_t vertices = 0;
   for (const auto& p : positions) vertices += p.size();
-  b.reserve(sizeof kMagic + 64 + positions.size() * 24 + vertices * 24 + fluid.stateBytes() + 64);
+  std::size_t copies = 0;
+  for (const auto& f : info.files) copies += 16 + f.first.size() + f.second.size();
+  b.reserve(sizeof kMagic + 64 + positions.size() * 24 + vertices * 24 + copies + fluid.stateBytes() + 64);
   b.append(kMagic, sizeof kMagic);
   put(b, info.scene_hash);
   put(b, std::uint64_t(positions.size()));
@@ -77,6 +80,13 @@ void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const 
     put(b, std::int64_t(c < info.csv_bytes.size() ? info.csv_bytes[c] : 0));
     for (const auto& x : positions[c]) b.append(reinterpret_cast<const char*>(x.data()), 3 * sizeof(double));
   }
+  put(b, std::uint64_t(info.files.size()));
+  for (const auto& [name, bytes] : info.files) {
+    put(b, std::uint64_t(name.size()));
+    b.append(name);
+    put(b, std::uint64_t(bytes.size()));
+    b.append(bytes);
+  }
   put(b, std::uint64_t(fluid.stateBytes()));
   {
     AppendBuf buf(b);
@@ -84,35 +94,46 @@ void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const 
     fluid.writeState(fs);
   }
   put(b, fnv1a(b));
+  writeFileAtomically(path, b);  // the old checkpoint stays until the rename
+}
+
+std::string readFileBytes(const std::string& path) {
+  std::string b;
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::error_code ec;
+  if (const auto n = std::filesystem::file_size(path, ec); !ec) b.reserve(n);
+  char buf[1 << 16];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) b.append(buf, n);
+  const bool bad = std::ferror(f);
+  std::fclose(f);
+  if (bad) throw std::runtime_error("cannot read " + path);
+  return b;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& b) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot create checkpoint " + tmp);
+  if (fd < 0) throw std::runtime_error("cannot create " + tmp);
   std::size_t done = 0;
   while (done < b.size()) {
     const ssize_t w = ::write(fd, b.data() + done, b.size() - done);
     if (w <= 0) {
       ::close(fd);
-      throw std::runtime_error("cannot write checkpoint " + tmp);
+      throw std::runtime_error("cannot write " + tmp);
     }
     done += std::size_t(w);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("cannot sync checkpoint " + tmp);
-  std::filesystem::rename(tmp, path);  // atomic on POSIX: the old checkpoint stays until this point
+  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("cannot sync " + tmp);
+  std::filesystem::rename(tmp, path);  // atomic on POSIX
 }
 
 CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_scene_hash, lattice::Fluid& fluid,
                               std::vector<std::vector<membrane::Vec3>>& positions) {
-  std::string b;
-  {
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw std::runtime_error("no checkpoint " + path);
-    std::error_code ec;
-    if (const auto n = std::filesystem::file_size(path, ec); !ec) b.reserve(n);
-    char buf[1 << 16];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) b.append(buf, n);
-    std::fclose(f);
-  }
-  if (b.size() < sizeof kMagic + 8 || std::memcmp(b.data(), kMagic, sizeof kMagic) != 0)
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint " + path);
+  const std::string b = readFileBytes(path);
+  const bool v1 = b.size() >= sizeof kMagic && std::memcmp(b.data(), kMagicV1, sizeof kMagic) == 0;
+  if (b.size() < sizeof kMagic + 8 || (!v1 && std::memcmp(b.data(), kMagic, sizeof kMagic) != 0))
     throw std::runtime_error("checkpoint " + path + " is not a SoftPair checkpoint (bad magic)");
   std::uint64_t stored;
   std::memcpy(&stored, b.data() + b.size() - 8, 8);
@@ -134,6 +155,17 @@ CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_sc
     info.csv_bytes.push_back(get<std::int64_t>(b, at, path));
     for (auto& x : p)
       for (int d = 0; d < 3; ++d) x[d] = get<double>(b, at, path);
+  }
+  const auto nfiles = v1 ? 0 : get<std::uint64_t>(b, at, path);
+  for (std::uint64_t k = 0; k < nfiles; ++k) {
+    const auto take = [&](std::uint64_t n) {
+      if (at + n > b.size()) throw std::runtime_error("checkpoint " + path + " is truncated");
+      std::string s = b.substr(at, n);
+      at += n;
+      return s;
+    };
+    std::string name = take(get<std::uint64_t>(b, at, path));
+    info.files.emplace_back(std::move(name), take(get<std::uint64_t>(b, at, path)));
   }
   const auto state = get<std::uint64_t>(b, at, path);
   if (state != fluid.stateBytes())

@@ -1,11 +1,16 @@
 #pragma once
-// Checkpoints: the fluid state, the capsule vertex positions and how far the
-// outputs had got, in one binary file with a checksum. Written atomically
-// (temporary file, fsync, rename), so a run killed at any moment leaves the
-// previous checkpoint intact. A checkpoint of another scene, a truncated file
-// or a checksum mismatch is refused with a message naming the problem.
+// Checkpoints: the fluid state, the capsule vertex positions, how far the
+// outputs had got and copies of the run's small output files (series.h5), in
+// one binary file with a checksum. Written atomically (temporary file, fsync,
+// rename), so a run killed at any moment leaves the previous checkpoint
+// intact. HDF5 files are not crash-safe: a SIGKILL inside an HDF5 write can
+// leave series.h5 unreadable (seen about once in 30 kills at a checkpoint per
+// output), so a resume restores the copy, which matches the state exactly.
+// A checkpoint of another scene, a truncated file or a checksum mismatch is
+// refused with a message naming the problem. Format 1 (no copies) still reads.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lattice/fluid.hpp"
@@ -17,7 +22,15 @@ struct CheckpointInfo {
   std::uint64_t scene_hash = 0;        // of the scene text and overrides
   std::vector<std::int64_t> series_rows;  // rows per capsule series at the checkpoint
   std::vector<std::int64_t> csv_bytes;    // bytes per capsule CSV at the checkpoint
+  // Output files as they were at the checkpoint: name (within the run
+  // directory) and bytes. Empty in format-1 checkpoints.
+  std::vector<std::pair<std::string, std::string>> files;
 };
+
+// The bytes of a file (throws std::runtime_error naming it when unreadable).
+std::string readFileBytes(const std::string& path);
+// Replaces `path` by `bytes` atomically (temporary file, fsync, rename).
+void writeFileAtomically(const std::string& path, const std::string& bytes);
 
 std::uint64_t fnv1a(const std::string& data, std::uint64_t seed = 1469598103934665603ull);
 std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t seed = 1469598103934665603ull);

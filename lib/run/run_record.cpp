@@ -1,6 +1,7 @@
 #include "run/run_record.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,7 +57,16 @@ std::string runStatus(const std::string& dir, std::string* failure) {
   namespace fs = std::filesystem;
   const std::string h5 = dir + "/series.h5";
   if (!fs::exists(h5)) return "missing";
-  const auto file = io::Hdf5File::openReadOnly(h5);
+  std::optional<io::Hdf5File> opened;
+  try {
+    opened.emplace(io::Hdf5File::openReadOnly(h5));
+  } catch (const std::exception&) {
+    // A kill inside an HDF5 write can leave series.h5 unreadable; the
+    // checkpoint holds its copy, and a resume restores it (io/checkpoint.hpp).
+    if (fs::exists(checkpointPath(dir))) return "interrupted";
+    throw;
+  }
+  const auto& file = *opened;
   const bool failed = file.hasAttribute("failure");
   if (failure) *failure = failed ? file.stringAttribute("failure") : "";
   if (file.hasAttribute("status")) return file.stringAttribute("status");

@@ -125,6 +125,14 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     auto x = flow.positions();
     restored = io::readCheckpoint(checkpointPath(out_dir), scene_hash, flow.fluid(), x);
     flow.setPositions(x);
+    // series.h5 as it was at the checkpoint: a kill inside an HDF5 write can
+    // leave the file on disk unreadable (checkpoint.hpp).
+    for (const auto& [name, bytes] : restored.files) {
+      if (name != fs::path(name).filename().string() || name.empty() || name[0] == '.')
+        throw std::runtime_error("checkpoint " + checkpointPath(out_dir) + " names an output file '" + name +
+                                 "' outside the run directory");
+      io::writeFileAtomically((fs::path(out_dir) / name).string(), bytes);
+    }
   }
   auto file = options.resume ? io::Hdf5File::openReadWrite(h5path) : io::Hdf5File::create(h5path);
   file.setAttribute("scene", s.source);
@@ -223,6 +231,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
       info.series_rows.push_back(writers[k].rows());
       info.csv_bytes.push_back(with_csv ? std::int64_t(fs::file_size(csv_paths[k])) : 0);
     }
+    info.files.emplace_back("series.h5", io::readFileBytes(h5path));  // flushed just above
     io::writeCheckpoint(checkpointPath(out_dir), info, flow.fluid(), flow.positions());
     last_checkpoint = Clock::now();
     r.checkpoint_seconds += seconds(t, last_checkpoint);

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Checkpoint/restart of `softpair run` (issues 4, 14): a run killed with
 # SIGKILL and resumed (from the start checkpoint, and with --checkpoint-seconds
-# 0 from a checkpoint at every output), and a run stopped with SIGTERM and
-# resumed, give time series bit-identical to the uninterrupted run; status,
-# timing and commit attributes; the mesh series (run.mesh_every) likewise; --no-csv; a corrupt checkpoint is refused and
+# 0 from a checkpoint at every output, also after series.h5 was left
+# unreadable), and a run stopped with SIGTERM and resumed, give time series
+# bit-identical to the uninterrupted run; status, timing and commit attributes; the mesh series (run.mesh_every) likewise; --no-csv; a corrupt checkpoint is refused and
 # leaves the run directory untouched. usage: resume.sh path/to/softpair
 set -u
 sp="$1"
@@ -60,8 +60,16 @@ pid=$!
 wait_rows "$work/K" 25
 kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 check "checkpoint at every output: the killed run's series.h5 holds its rows" '[ "$(rows_h5 "$work/K")" -ge 20 ] && [ "$(attr "$work/K" status)" = interrupted ]'
+# A kill inside an HDF5 write can leave series.h5 unreadable (about once in
+# 30 kills here before the checkpoint carried its copy): cut the file short,
+# as such a kill may; the resume restores the checkpoint's copy.
+cp -r "$work/K" "$work/K2"
+truncate -s 2000 "$work/K2/series.h5"
+check "(series.h5 made unreadable)" '! h5dump -H "$work/K2/series.h5" > /dev/null 2>&1'
 "$sp" run --resume "$work/K" --checkpoint-seconds 0 > /dev/null 2>&1
 check "SIGKILL + resume with checkpoints at every output is bit-identical" 'same_series "$work/A" "$work/K"'
+"$sp" run --resume "$work/K2" --checkpoint-seconds 0 > /dev/null 2>&1
+check "a series.h5 left unreadable by a kill is restored from the checkpoint: bit-identical" 'same_series "$work/A" "$work/K2"'
 
 # --no-csv: no text copies, the same series.
 "$sp" run "$work/scene.toml" --out "$work/N" --no-csv > /dev/null 2>&1
