@@ -29,6 +29,8 @@ AxisStencil axisStencil(Kernel k, double position, long nodes, FaceKind low, Fac
 
 void fillAxisStencil(AxisStencil& s, Kernel k, double position, long nodes, FaceKind low, FaceKind high) {
   if (!std::isfinite(position)) throw std::runtime_error("IB stencil: position is not finite");
+  // Node indices are stored in 32 bits (AxisStencil).
+  if (std::fabs(position) > 1073741824.0) throw std::runtime_error("IB stencil: position beyond 2^30 lattice spacings");
   const bool periodic = low == FaceKind::Periodic;
   s.count = 0;
   const double R = supportRadius(k);
@@ -58,8 +60,8 @@ void fillAxisStencil(AxisStencil& s, Kernel k, double position, long nodes, Face
     // loop's per-node face tests (most points of every step).
     if (w3[0] != 0.0 && w3[2] != 0.0 && idx >= 0 && idx + 2 < nodes) {
       for (int n = 0; n < 3; ++n) {
-        s.raw[n] = first + n;
-        s.index[n] = idx + n;
+        s.raw[n] = std::int32_t(first + n);
+        s.index[n] = std::int32_t(idx + n);
         s.weight[n] = w3[n];
         s.beyond_wall[n] = 0;
         s.mirror[n] = 0;
@@ -85,11 +87,11 @@ void fillAxisStencil(AxisStencil& s, Kernel k, double position, long nodes, Face
         beyond = side;
       }
     }
-    s.raw[s.count] = i;
-    s.index[s.count] = index;
+    s.raw[s.count] = std::int32_t(i);
+    s.index[s.count] = std::int32_t(index);
     s.weight[s.count] = wgt;
-    s.beyond_wall[s.count] = beyond;
-    s.mirror[s.count] = mirror;
+    s.beyond_wall[s.count] = std::int8_t(beyond);
+    s.mirror[s.count] = std::int8_t(mirror);
     ++s.count;
   }
 }
@@ -120,8 +122,8 @@ NodeBox ImmersedBoundary::stencilBox(const Stencils& st) const {
   for (int d = 0; d < 3; ++d) {
     long lo = st[0].a[d].raw[0], hi = st[0].a[d].raw[st[0].a[d].count - 1];
     for (const auto& s : st) {
-      lo = std::min(lo, s.a[d].raw[0]);
-      hi = std::max(hi, s.a[d].raw[s.a[d].count - 1]);
+      lo = std::min<long>(lo, s.a[d].raw[0]);
+      hi = std::max<long>(hi, s.a[d].raw[s.a[d].count - 1]);
     }
     if (!box_.periodic(d)) {
       const long n = box_.nodes[d];

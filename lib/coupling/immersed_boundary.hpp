@@ -20,6 +20,7 @@
 // twice, unless the mirror half is not spread at all: a mesh that goes by
 // halves (membrane/mirror.hpp) spreads its kept half with `fold` instead.
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "boundary/box.hpp"
@@ -32,13 +33,17 @@ using Vec3 = std::array<double, 3>;
 
 // One axis of a point's stencil: up to 4 node indices and weights, and for a
 // node outside the fluid on a non-periodic axis, which face it lies beyond.
+// Packed (80 bytes, was 136): the interpolation reads every point's stencil
+// again after the fluid step has evicted it, and at the paper's box most of
+// its time went into those cache misses (perf, session 16). Node indices fit
+// 32 bits (fillAxisStencil refuses positions beyond 2^30).
 struct AxisStencil {
-  int count = 0;
-  long raw[4];    // unwrapped node index
-  long index[4];  // wrapped on periodic axes; the mirror node beyond a symmetry face
+  std::int8_t count = 0;
+  std::int8_t beyond_wall[4];  // 0: fluid node; -1: beyond the low wall; +1: beyond the high wall
+  std::int8_t mirror[4];       // 0: fluid node; -1/+1: beyond the low/high symmetry face (index: its image)
+  std::int32_t raw[4];         // unwrapped node index
+  std::int32_t index[4];       // wrapped on periodic axes; the mirror node beyond a symmetry face
   double weight[4];
-  int beyond_wall[4];  // 0: fluid node; -1: beyond the low wall; +1: beyond the high wall
-  int mirror[4];       // 0: fluid node; -1/+1: beyond the low/high symmetry face (index: its image)
   // The node's index in a node box (stencilBox): unwrapped, or the image.
   long boxIndex(int n) const { return mirror[n] ? index[n] : raw[n]; }
 };
