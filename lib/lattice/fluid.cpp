@@ -84,6 +84,7 @@ class FluidT final : public Fluid {
   static constexpr int L = 64 / sizeof(S);
   static constexpr int kPrefetchBlocks = 8;  // blocks ahead (~10 KB)
   static constexpr std::size_t kBoxPrefetchBlocks = 4;  // velocityBox: listed blocks ahead
+  static constexpr long kAddPrefetchRows = 2;            // addForceBox: rows ahead
   typedef S V __attribute__((vector_size(64)));
   using M = std::conditional_t<sizeof(S) == 8, std::int64_t, std::int32_t>;
   typedef M VM __attribute__((vector_size(64)));
@@ -307,12 +308,22 @@ class FluidT final : public Fluid {
     // one lattice node, and the order of those adds must not depend on
     // threads: such boxes are added serially, others by planes in parallel
     // (every lattice node then gets at most one add: the same bits).
+    // A membrane shell crosses each row in short runs whose field lines the
+    // fluid step has evicted: the lines of the row kAddPrefetchRows ahead are
+    // requested (for writing) while this one is added, so the misses overlap.
+    const bool inside_x = lo[0] >= 0 && lo[0] + size[0] <= nx_;
+    const long b0 = (lo[0] + L) / L, b1 = (lo[0] + size[0] - 1 + L) / L;
 #pragma omp parallel for schedule(static) if (injective(size))
     for (long k = 0; k < size[2]; ++k)
       for (long j = 0; j < size[1]; ++j) {
         const long y = wrap(lo[1] + j, 1), z = wrap(lo[2] + k, 2);
         S* const frow = force_.data + (z + 1) * fplane_ + (y + 1) * frow_;  // forceSlot's row
         const Vec3* const f = force.data() + (k * size[1] + j) * size[0];
+        if (inside_x && size[0] > 0 && j + kAddPrefetchRows < size[1]) {
+          const S* ahead = force_.data + (z + 1) * fplane_ + (wrap(lo[1] + j + kAddPrefetchRows, 1) + 1) * frow_;
+          for (long b = b0; b <= b1; ++b)
+            for (int a = 0; a < 3; ++a) __builtin_prefetch(ahead + b * (3 * L) + a * L, 1, 3);
+        }
         // x steps along the row; it wraps only on a periodic x (checkBox keeps
         // a wall axis' box inside the fluid).
         for (long i = 0, x = wrap(lo[0], 0); i < size[0]; ++i, x = x + 1 == nx_ ? 0 : x + 1) {

@@ -50,8 +50,12 @@ Capsule::Capsule(Mesh rest, CapsuleParams params) : rest_(std::move(rest)), para
 std::vector<std::pair<int, ElementState>> Capsule::badElements(const std::vector<Vec3>& x) const {
   if (x.size() != rest_.vertices.size()) throw std::invalid_argument("Capsule: position array size mismatch");
   const int nf = numFaces();
-  std::vector<Vec3> n(nf);
-  for (int i = 0; i < nf; ++i) n[i] = faceNormal(x, rest_.faces[i]);
+  auto& n = normals_;
+  n.resize(std::size_t(nf));
+  if (mirror_)
+    for (int i : normalFaces_) n[i] = faceNormal(x, rest_.faces[i]);
+  else
+    for (int i = 0; i < nf; ++i) n[i] = faceNormal(x, rest_.faces[i]);
   std::vector<std::pair<int, ElementState>> bad;
   const int nchecked = mirror_ ? int(mirror_->faces.size()) : nf;
   for (int j = 0; j < nchecked; ++j) {
@@ -92,6 +96,16 @@ void Capsule::setMirror(std::optional<MeshMirror> m) {
             m->edgeTwin.size() != edges_.size()))
     throw std::invalid_argument("Capsule::setMirror: the mirror is of another mesh");
   mirror_ = std::move(m);
+  normalFaces_.clear();
+  if (mirror_) {
+    std::vector<char> want(rest_.faces.size(), 0);
+    for (int i : mirror_->faces) {
+      want[i] = 1;
+      for (int j : faceNeighbours_[i]) want[j] = 1;
+    }
+    for (int i = 0; i < int(want.size()); ++i)
+      if (want[i]) normalFaces_.push_back(i);
+  }
 }
 
 // A representative element's force F_k on its vertex v_k counts for v_k, and

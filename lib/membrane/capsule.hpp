@@ -121,6 +121,11 @@ class Capsule {
   double V0_ = 0, A0_ = 0;
   std::vector<Vec3> x_;
   std::optional<MeshMirror> mirror_;
+  // With a mirror: the faces whose normals the element check needs (the
+  // checked ones and their neighbours, in index order), and the normals'
+  // scratch (one capsule is never checked on two threads at once).
+  std::vector<int> normalFaces_;
+  mutable std::vector<Vec3> normals_;
 };
 
 }  // namespace softpair::membrane
