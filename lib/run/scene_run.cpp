@@ -204,7 +204,16 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   if (d.snapshot_outputs > 0) {
     std::vector<std::vector<membrane::Face>> faces;
     for (const auto& c : flow.capsules()) faces.push_back(c.restMesh().faces);
-    snapshots = std::make_unique<io::SnapshotWriter>(out_dir, d.lattice, faces, options.resume);
+    try {
+      snapshots = std::make_unique<io::SnapshotWriter>(out_dir, d.lattice, faces, options.resume);
+    } catch (const std::runtime_error& e) {
+      // fields.h5 is too large to copy into each checkpoint (series.h5 is):
+      // a kill inside a snapshot write can leave it unreadable.
+      if (!options.resume) throw;
+      throw std::runtime_error((fs::path(out_dir) / "fields.h5").string() + " cannot be reopened (" + e.what() +
+                               "; a kill inside a snapshot write?): move it aside and resume again; the series and "
+                               "the checkpoint are intact, the snapshots from the checkpoint on are written anew");
+    }
     snapshots->forgetAfter(flow.time());
   }
   using Clock = std::chrono::steady_clock;

@@ -2,7 +2,7 @@
 # Checkpoint/restart of `softpair run` (issues 4, 14): a run killed with
 # SIGKILL and resumed (from the start checkpoint, and with --checkpoint-seconds
 # 0 from a checkpoint at every output, also after series.h5 was left
-# unreadable), and a run stopped with SIGTERM and resumed, give time series
+# unreadable, and with a damaged fields.h5 moved aside), and a run stopped with SIGTERM and resumed, give time series
 # bit-identical to the uninterrupted run; status, timing and commit attributes; the mesh series (run.mesh_every) likewise; --no-csv; a corrupt checkpoint is refused and
 # leaves the run directory untouched. usage: resume.sh path/to/softpair
 set -u
@@ -64,12 +64,21 @@ check "checkpoint at every output: the killed run's series.h5 holds its rows" '[
 # 30 kills here before the checkpoint carried its copy): cut the file short,
 # as such a kill may; the resume restores the checkpoint's copy.
 cp -r "$work/K" "$work/K2"
+cp -r "$work/K" "$work/K3"
 truncate -s 2000 "$work/K2/series.h5"
 check "(series.h5 made unreadable)" '! h5dump -H "$work/K2/series.h5" > /dev/null 2>&1'
 "$sp" run --resume "$work/K" --checkpoint-seconds 0 > /dev/null 2>&1
 check "SIGKILL + resume with checkpoints at every output is bit-identical" 'same_series "$work/A" "$work/K"'
 "$sp" run --resume "$work/K2" --checkpoint-seconds 0 > /dev/null 2>&1
 check "a series.h5 left unreadable by a kill is restored from the checkpoint: bit-identical" 'same_series "$work/A" "$work/K2"'
+# fields.h5 is not copied into checkpoints (too large): damaged, the resume
+# stops naming it; moved aside, the run goes on, the series bit-identical.
+truncate -s 2000 "$work/K3/fields.h5"
+msg=$("$sp" run --resume "$work/K3" 2>&1 >/dev/null); rc=$?
+check "a damaged fields.h5 stops the resume with a message naming it" '[ $rc -eq 2 ] && grep -q "fields.h5 cannot be reopened" <<<"$msg"'
+mv "$work/K3/fields.h5" "$work/K3/fields.h5.damaged"
+"$sp" run --resume "$work/K3" > /dev/null 2>&1
+check "moved aside, the run resumes: series bit-identical" 'h5diff -q "$work/A/series.h5" "$work/K3/series.h5" /series && [ "$(attr "$work/K3" status)" = finished ]'
 
 # --no-csv: no text copies, the same series.
 "$sp" run "$work/scene.toml" --out "$work/N" --no-csv > /dev/null 2>&1
