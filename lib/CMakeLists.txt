@@ -24,6 +24,7 @@ add_library(softpair_lib STATIC
   analysis/shear_pair_summary.cpp
   analysis/stokes_drag.cpp
   io/checkpoint.cpp
+  io/files.cpp
   io/hdf5_series.cpp
   io/snapshots.cpp
   perf/bandwidth.cpp

@@ -1,8 +1,5 @@
 #include "io/checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +8,8 @@
 #include <streambuf>
 #include <string_view>
 #include <stdexcept>
+
+#include "io/files.hpp"
 
 namespace softpair::io {
 
@@ -97,37 +96,6 @@ void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const 
   writeFileAtomically(path, b);  // the old checkpoint stays until the rename
 }
 
-std::string readFileBytes(const std::string& path) {
-  std::string b;
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw std::runtime_error("cannot read " + path);
-  std::error_code ec;
-  if (const auto n = std::filesystem::file_size(path, ec); !ec) b.reserve(n);
-  char buf[1 << 16];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) b.append(buf, n);
-  const bool bad = std::ferror(f);
-  std::fclose(f);
-  if (bad) throw std::runtime_error("cannot read " + path);
-  return b;
-}
-
-void writeFileAtomically(const std::string& path, const std::string& b) {
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot create " + tmp);
-  std::size_t done = 0;
-  while (done < b.size()) {
-    const ssize_t w = ::write(fd, b.data() + done, b.size() - done);
-    if (w <= 0) {
-      ::close(fd);
-      throw std::runtime_error("cannot write " + tmp);
-    }
-    done += std::size_t(w);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("cannot sync " + tmp);
-  std::filesystem::rename(tmp, path);  // atomic on POSIX
-}
-
 CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_scene_hash, lattice::Fluid& fluid,
                               std::vector<std::vector<membrane::Vec3>>& positions) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint " + path);
@@ -157,13 +125,13 @@ CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_sc
       for (int d = 0; d < 3; ++d) x[d] = get<double>(b, at, path);
   }
   const auto nfiles = v1 ? 0 : get<std::uint64_t>(b, at, path);
+  const auto take = [&](std::uint64_t n) {
+    if (at + n > b.size()) throw std::runtime_error("checkpoint " + path + " is truncated");
+    std::string s = b.substr(at, n);
+    at += n;
+    return s;
+  };
   for (std::uint64_t k = 0; k < nfiles; ++k) {
-    const auto take = [&](std::uint64_t n) {
-      if (at + n > b.size()) throw std::runtime_error("checkpoint " + path + " is truncated");
-      std::string s = b.substr(at, n);
-      at += n;
-      return s;
-    };
     std::string name = take(get<std::uint64_t>(b, at, path));
     info.files.emplace_back(std::move(name), take(get<std::uint64_t>(b, at, path)));
   }

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/files.hpp"  // readFileBytes, writeFileAtomically (callers of the checkpoint use both)
 #include "lattice/fluid.hpp"
 #include "membrane/mesh.hpp"
 
@@ -26,11 +27,6 @@ struct CheckpointInfo {
   // directory) and bytes. Empty in format-1 checkpoints.
   std::vector<std::pair<std::string, std::string>> files;
 };
-
-// The bytes of a file (throws std::runtime_error naming it when unreadable).
-std::string readFileBytes(const std::string& path);
-// Replaces `path` by `bytes` atomically (temporary file, fsync, rename).
-void writeFileAtomically(const std::string& path, const std::string& bytes);
 
 std::uint64_t fnv1a(const std::string& data, std::uint64_t seed = 1469598103934665603ull);
 std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t seed = 1469598103934665603ull);

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "io/files.hpp"
 
 namespace softpair::io {
 
@@ -129,9 +131,8 @@ void SnapshotWriter::write(long step, double time, const lattice::Fluid& fluid,
 }
 
 void SnapshotWriter::writeXdmf() const {
-  const std::string path = (std::filesystem::path(dir_) / "fields.xmf").string(), tmp = path + ".tmp";
+  std::ostringstream x;
   {
-    std::ofstream x(tmp);
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n"
       << "  <Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     const long nx = nodes_[0], ny = nodes_[1], nz = nodes_[2];
@@ -162,9 +163,8 @@ void SnapshotWriter::writeXdmf() const {
       x << "   </Grid>\n";
     }
     x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    if (!x) throw std::runtime_error("cannot write " + tmp);
   }
-  std::filesystem::rename(tmp, path);
+  writeFileAtomically((std::filesystem::path(dir_) / "fields.xmf").string(), x.str());
 }
 
 }  // namespace softpair::io
