@@ -51,6 +51,18 @@ def main():
     starts += [(1, 3, 0.1, -0.3), (1, 3, 0.0, 0.5), (1, 7, 0.2, -0.2), (1, 7, 0.4, 0.0),
                (10, 5, 0.2, -0.2), (10, 5, 0.0, 0.3), (100, 5, 0.2, -0.2), (100, 5, 0.3, 0.1)]
     assert len(starts) == 20
+    # Session 17: 13 more La = 100, dx0 = 3a starts at a = 8 and a = 12, so
+    # that the check spans every type with a finer run, the two pass types
+    # included (the map's La = 100, dx0 = 3a panel has them from leaders at
+    # 0.3-0.5h; the a = 8 runs are the map's own, same scene and overrides).
+    more = [(100, 3, zl, zg) for zl, zg in (
+        (0.5, 0.2), (0.5, 0.3), (0.5, 0.1), (0.4, 0.2),   # pass & scatter
+        (0.3, 0.1),                                       # pass & capture
+        (0.0, 0.0), (0.3, -0.3),                          # capture
+        (0.0, 0.3), (0.1, -0.4), (0.1, 0.3),              # scatter
+        (0.3, 0.2), (0.4, 0.3),                           # swap & scatter
+        (0.0, 0.1))]                                      # swap & capture
+    starts += more
     # Resolutions (the tier is a = 8 with 1280 faces at the paper's tau = 1,
     # Ma = 0.144): a = 8 for all 20; a = 8 at Ma = 0.1 (tau 0.79) and
     # a = 12 with 5120 faces (tau = 1, Ma = 0.096) for the eight Fig. 8 starts
@@ -73,7 +85,9 @@ def main():
     for tag, r in res.items():
         for st in starts:
             name, sets = row(*st)
-            if tag in ("a12", "a8ma0.1") and st not in fine:
+            if tag == "a12" and st not in fine and st not in more:
+                continue
+            if tag == "a8ma0.1" and st not in fine:
                 continue
             if tag == "a6" and st not in coarse:
                 continue
