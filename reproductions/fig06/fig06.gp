@@ -7,9 +7,11 @@
 # (written by `softpair analyse pair-outlines`; its header names the type).
 # Writes fig06.png and fig06.svg.
 if (!exists("res")) res = "default"
-runs = "la100_dx3_lead0.2_lag-0.1 la100_dx3_lead0.2_lag0.1 la100_dx3_lead0.2_lag-0.5 la100_dx3_lead0.2_lag0.5 la10_dx3_lead0.2_lag-0.1 la10_dx3_lead0.2_lag0.3"
-# The start of each column: La and z0_lag (all dx0 = 3a, z0_lead = 0.2h).
-start(r) = system("echo '".r."' | sed 's/^la\\([0-9]*\\)_dx3_lead0.2_lag\\(.*\\)$/La = \\1, z0_{lag} = \\2h/'")
+# The paper's order of the types: (a) swap & scatter, (b) pass & scatter,
+# (c) scatter, (d) capture, (e) swap & capture, (f) pass & capture.
+runs = "la100_dx3_lead0.2_lag0.1 la100_dx3_lead0.5_lag0.2 la100_dx3_lead0.2_lag-0.5 la10_dx3_lead0.2_lag-0.1 la100_dx3_lead0.2_lag-0.1 la100_dx3_lead0.3_lag0.1"
+# The start of each column: La, z0_lead and z0_lag (all dx0 = 3a).
+start(r) = system("echo '".r."' | sed 's/^la\\([0-9]*\\)_dx3_lead\\([-0-9.]*\\)_lag\\(.*\\)$/La = \\1, z0 = \\2h \\/ \\3h/'")
 ok(f) = system("test -r '".f."' && echo 1 || echo 0") eq "1"
 type(f) = system("head -1 '".f."' | sed 's/.*; type //; s/ & / and /g'")
 stamp(f, j) = system("grep '^# t = ' '".f."' | sed -n '".(j + 1)."p' | sed 's/# t = //; s/ t_ad//'")
@@ -20,7 +22,7 @@ do for [term in "pngcairo svg"] {
   ext = term eq "pngcairo" ? "png" : "svg"
   if (ext eq "png") { set terminal pngcairo size 1500,1100 enhanced font ",9" } else { set terminal svg size 1500,1100 enhanced font "Helvetica,9" }
   set output "fig06.".ext
-  set multiplot layout 6,6 columnsfirst title "Fig. 6: one pair per trajectory type, outlines in the mid-plane (tier ".res.")"
+  set multiplot layout 6,6 columnsfirst title "Fig. 6: one pair per trajectory type, outlines in the mid-plane, leading red, lagging blue (z0 = leading / lagging; tier ".res.")"
   set size ratio -1
   set xrange [-7:7]
   set yrange [-2.5:2.5]
@@ -29,7 +31,7 @@ do for [term in "pngcairo svg"] {
   do for [k = 1:6] {
     f = word(runs, k)."/outlines.dat"
     do for [j = 0:5] {
-      if (j == 0) { set title start(word(runs, k))."\n".(ok(f) ? type(f) : "(not run)") enhanced } else { unset title }
+      if (j == 0) { set title "(".substr("abcdef", k, k).") ".start(word(runs, k))."\n".(ok(f) ? type(f) : "(not run)") enhanced } else { unset title }
       if (ok(f) && j < snapshots(f)) {
         set label 1 "t = ".sprintf("%.0f", real(stamp(f, j)))." t_{ad}" at graph 0.02, 0.85 front
         plot f index 2 * j with lines lw 1.5 lc rgb "#d62728" notitle, f index 2 * j + 1 with lines lw 1.5 lc rgb "#1f77b4" notitle
