@@ -116,7 +116,10 @@ DuctPairOutcome pairStart(const run::RunRecord& r) {
 
 DuctPairOutcome pairOutcome(const run::RunRecord& r, const PairSeries& s) {
   DuctPairOutcome o = pairStart(r);
-  o.c = classifyPair(s, runPairCriteria(r), ranWholeLength(r));
+  const PairCriteria crit = runPairCriteria(r);
+  o.settle_speed_a = crit.settle_speed_a;
+  o.settle_window = crit.settle_window;
+  o.c = classifyPair(s, crit, ranWholeLength(r));
   return o;
 }
 
@@ -266,7 +269,9 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   for (std::size_t i = 0; i < st.convergence.size(); ++i) {
     const auto& c = st.convergence[i];
     o << (i ? ",\n  " : "\n  ") << "{\"La\": " << jsonNumber(c.la) << ", \"dx0_a\": " << jsonNumber(c.dx0_a)
-      << ", \"z0_lead_h\": " << jsonNumber(c.z0_lead_h) << ", \"z0_lag_h\": " << jsonNumber(c.z0_lag_h) << ", \"runs\": [";
+      << ", \"z0_lead_h\": " << jsonNumber(c.z0_lead_h) << ", \"z0_lag_h\": " << jsonNumber(c.z0_lag_h)
+      << ", \"settle_speed_a_per_tad\": " << jsonNumber(c.settle_speed_a) << ", \"settle_window_tad\": " << jsonNumber(c.settle_window)
+      << ", \"runs\": [";
     for (std::size_t j = 0; j < c.a.size(); ++j)
       o << (j ? ", " : "") << "{\"a\": " << jsonNumber(c.a[j]) << ", \"mach\": " << jsonNumber(c.mach[j]) << ", \"name\": " << jsonString(c.names[j])
         << ", \"type\": " << jsonString(name(c.type[j])) << ", \"stability\": " << stabilityJson(c.stability[j]) << "}";

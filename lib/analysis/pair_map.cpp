@@ -36,7 +36,9 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
   std::map<std::tuple<long long, long long, long long>, PairMapCell> cells;
   std::map<long long, PairMapLa> las;
   std::map<std::tuple<long long, long long, long long, long long>, PairMapLine> lines;
-  using Start = std::tuple<long long, long long, long long, long long>;  // La, dx0, z0_lead, z0_lag
+  // La, dx0, z0_lead, z0_lag and the settle criterion (speed, window): a
+  // start's resolution variants are compared under one criterion.
+  using Start = std::tuple<long long, long long, long long, long long, long long, long long>;
   std::map<Start, std::vector<const DuctPairOutcome*>> by_start;
   std::map<std::tuple<long long, long long, long long, long long>, const DuctPairOutcome*> at_map;  // start -> outcome at map_a
   for (const auto& o : outcomes) {
@@ -67,7 +69,8 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
       ln.partial_dx_min_a = std::min(ln.partial_dx_min_a, o.c.tail_dx_min_a);
       ln.partial_dx_max_a = std::max(ln.partial_dx_max_a, o.c.tail_dx_max_a);
     }
-    by_start[{key(o.la), key(o.dx0_a), key(o.z0_lead_h), key(o.z0_lag_h)}].push_back(&o);
+    by_start[{key(o.la), key(o.dx0_a), key(o.z0_lead_h), key(o.z0_lag_h), key(o.settle_speed_a), key(o.settle_window)}]
+        .push_back(&o);
     if (key(o.a) != key(s.mapA(o.la))) continue;
     at_map[{key(o.la), key(o.dx0_a), key(o.z0_lead_h), key(o.z0_lag_h)}] = &o;
     auto& l = las[key(o.la)];
@@ -112,6 +115,7 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
     PairConvergence c;
     const DuctPairOutcome* finest = by_a.rbegin()->second;
     c.la = finest->la, c.dx0_a = finest->dx0_a, c.z0_lead_h = finest->z0_lead_h, c.z0_lag_h = finest->z0_lag_h;
+    c.settle_speed_a = finest->settle_speed_a, c.settle_window = finest->settle_window;
     bool seen_map = false;
     for (const auto& [ka, o] : by_a) {
       c.a.push_back(o->a);

@@ -16,6 +16,9 @@ struct DuctPairOutcome {
   double la = 0, dx0_a = 0, z0_lead_h = 0, z0_lag_h = 0;  // the start
   double a = 0;                                          // resolution (lattice spacings per radius)
   double mach = 0;                                       // the run's Mach number (a resolution variant too)
+  // The settle criterion the run stopped by (PairCriteria): runs of one start
+  // under different criteria are not resolution variants of each other.
+  double settle_speed_a = PairCriteria{}.settle_speed_a, settle_window = PairCriteria{}.settle_window;
   bool failed = false;                                   // a guard stopped the run (its type is then as far as it got)
   PairClass c;
 };
@@ -54,6 +57,7 @@ struct PairMapLine {
 // The same start at several resolutions: does its type hold at the finest?
 struct PairConvergence {
   double la = 0, dx0_a = 0, z0_lead_h = 0, z0_lag_h = 0;
+  double settle_speed_a = 0, settle_window = 0;  // the criterion its runs share
   std::vector<double> a, mach;         // ascending a; at one a, descending Mach (the finer last)
   std::vector<std::string> names;
   std::vector<PairType> type;
@@ -70,7 +74,7 @@ struct PairMapStatements {
   std::vector<PairMapCell> cells;  // ascending (a, La, dx0)
   std::vector<PairMapLa> la;       // ascending La, at the map resolution map_a
   std::vector<PairMapLine> lines;  // ascending (a, La, dx0, z0_lead)
-  std::vector<PairConvergence> convergence;  // starts run at more than one resolution
+  std::vector<PairConvergence> convergence;  // starts run at more than one resolution (per settle criterion)
   int undecided = 0;
   // The paper's trends (§4.2), each La at its map resolution. A trend
   // compares like with like: only the starts decided in every panel it

@@ -75,8 +75,16 @@ def main():
         "a6": ["numerics.a=6", "numerics.max_mach=0.2", "numerics.hydrodynamic_radius_correction=0.315"],
         "a8ma0.1": ["numerics.a=8", "numerics.hydrodynamic_radius_correction=0.21"],
         "a12": ["numerics.a=12", "numerics.hydrodynamic_radius_correction=0.136"],
+        # La = 10's own tier since session 16 (a = 10, the tight settle
+        # criterion; ../sweep.toml's [tier_rows]: these are the map's own runs)
+        # and a = 12 at the same criterion, for the four La = 10 Fig. 8 starts.
+        "a10": ["numerics.a=10", "numerics.max_mach=0.2", "numerics.hydrodynamic_radius_correction=0.15",
+                "run.stop_speed=1e-4", "run.stop_window=200"],
+        "a12t": ["numerics.a=12", "numerics.hydrodynamic_radius_correction=0.136",
+                 "run.stop_speed=1e-4", "run.stop_window=200"],
     }
-    faces = {"a8": 1280, "a8ma0.1": 1280, "a12": 5120, "a6": 1280}
+    faces = {"a8": 1280, "a8ma0.1": 1280, "a12": 5120, "a6": 1280, "a10": 1280, "a12t": 5120}
+    tight = {(10, 3, 0.2, zg) for zg in (-0.5, -0.1, 0.1, 0.5)}
     fine = {(la, 3, 0.2, zg) for la in (10, 100) for zg in (-0.5, -0.1, 0.1, 0.5)}
     coarse = {(10, 3, 0.2, -0.3), (100, 3, 0.2, -0.3), (10, 3, 0.2, 0.3), (100, 3, 0.2, 0.3)}
     # Ordered by resolution, the tier's first: its 20 types are known before
@@ -90,6 +98,8 @@ def main():
             if tag == "a8ma0.1" and st not in fine:
                 continue
             if tag == "a6" and st not in coarse:
+                continue
+            if tag in ("a10", "a12t") and st not in tight:
                 continue
             conv.append((f"{name}_{tag}", r + [f"capsule.{k}.faces={faces[tag]}" for k in (0, 1)] + sets))
     write("convergence.tsv", conv, "# Fig. 7 convergence check: name, overrides (written by make_tables.py)\n")

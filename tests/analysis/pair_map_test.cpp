@@ -219,6 +219,37 @@ TEST(PairMap, TheMachNumberIsAResolutionVariantToo) {
   EXPECT_FALSE(s.convergence[0].type_kept);
 }
 
+TEST(PairMap, ResolutionsAreComparedUnderOneSettleCriterion) {
+  // One start at a = 8 and 12 by the loose criterion and at a = 10 and 12 by
+  // the tight one (Fig. 7's La = 10 rows): two comparisons, not one with the
+  // two a = 12 runs overwriting each other.
+  auto loose8 = outcome(10, 3, 0.2, -0.1, PairType::Capture, PairStability::Stable, 8);
+  auto loose12 = outcome(10, 3, 0.2, -0.1, PairType::Capture, PairStability::Stable, 12);
+  auto tight10 = outcome(10, 3, 0.2, -0.1, PairType::Capture, PairStability::PartiallyStable, 10);
+  auto tight12 = outcome(10, 3, 0.2, -0.1, PairType::Scatter, PairStability::None, 12);
+  for (auto* o : {&tight10, &tight12}) o->settle_speed_a = 1e-4, o->settle_window = 200;
+  const auto s = summarisePairMap({loose8, loose12, tight10, tight12});
+  ASSERT_EQ(s.convergence.size(), 2u);
+  int tight = 0;
+  for (const auto& c : s.convergence) {
+    ASSERT_EQ(c.a.size(), 2u);
+    EXPECT_DOUBLE_EQ(c.a[1], 12);
+    if (c.settle_speed_a == 1e-4) {
+      ++tight;
+      EXPECT_DOUBLE_EQ(c.settle_window, 200);
+      EXPECT_DOUBLE_EQ(c.a[0], 10);
+      EXPECT_FALSE(c.type_kept);
+    } else {
+      EXPECT_DOUBLE_EQ(c.settle_speed_a, PairCriteria{}.settle_speed_a);
+      EXPECT_DOUBLE_EQ(c.a[0], 8);
+      EXPECT_TRUE(c.type_kept);
+      EXPECT_TRUE(c.stability_kept);
+    }
+  }
+  EXPECT_EQ(tight, 1);
+  EXPECT_EQ(s.kept_type, 1);
+}
+
 TEST(PairMap, EachLaAtItsOwnResolution) {
   // Fig. 7's default tier: La = 1 at a = 12 (8 runs), La = 100 at a = 8 (8
   // runs) plus two a = 12 convergence runs of La = 100. La = 1's map is its
