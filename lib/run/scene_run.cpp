@@ -230,9 +230,28 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     for (auto& m : meshes) m.commit();
     file.flush();
   };
+  // The times earlier invocations spent, to which a resume adds its own.
+  // Read once, here: each checkpoint writes the running totals into the
+  // series it copies, so that a resume, which restores that copy, keeps them
+  // (after a kill -9 the seconds since the last checkpoint are lost).
+  const auto earlier = [&](const char* total, const char* single) {
+    if (!options.resume) return 0.0;
+    if (file.hasAttribute(total)) return file.numberAttribute(total);
+    return file.hasAttribute(single) ? file.numberAttribute(single) : 0.0;
+  };
+  const double wall_before = earlier("wall_seconds_total", "wall_seconds");
+  const double out_before = earlier("output_seconds", "output_seconds");
+  const double ckpt_before = earlier("checkpoint_seconds", "checkpoint_seconds");
+  Clock::time_point t0{};  // set as the stepping starts
+  auto writeTimes = [&](double wall_seconds) {
+    file.setAttribute("wall_seconds_total", wall_before + wall_seconds);
+    file.setAttribute("output_seconds", out_before + r.output_seconds);
+    file.setAttribute("checkpoint_seconds", ckpt_before + r.checkpoint_seconds);
+  };
   auto last_checkpoint = Clock::now();
   auto checkpoint = [&] {
     const auto t = Clock::now();
+    writeTimes(seconds(t0, t));
     commitSeries();
     io::CheckpointInfo info;
     info.scene_hash = scene_hash;
@@ -281,7 +300,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   // The stop rule sees every output, those before a resume included (read
   // back from the series as far as the checkpoint).
   const auto stop_rule = makeStopRule(s, d);
-  const auto t0 = Clock::now();
+  t0 = Clock::now();
   const long start = flow.time();
   if (!options.resume) {
     record();
@@ -345,19 +364,8 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   r.steps = flow.time();
   r.wall_seconds = seconds(t0, Clock::now());
   r.mlups = fluid_nodes * double(r.steps - start) / r.wall_seconds / 1e6;
-  // A resumed run adds its times to what the earlier invocations spent (all
-  // absent after a kill -9 before the first end: those seconds are lost).
-  const auto earlier = [&](const char* total, const char* single) {
-    if (!options.resume || !file.hasAttribute(single)) return 0.0;
-    return file.numberAttribute(file.hasAttribute(total) ? total : single);
-  };
-  const double wall_before = earlier("wall_seconds_total", "wall_seconds");
-  const double out_before = earlier("output_seconds", "output_seconds");
-  const double ckpt_before = earlier("checkpoint_seconds", "checkpoint_seconds");
   file.setAttribute("wall_seconds", r.wall_seconds);
-  file.setAttribute("wall_seconds_total", wall_before + r.wall_seconds);
-  file.setAttribute("output_seconds", out_before + r.output_seconds);
-  file.setAttribute("checkpoint_seconds", ckpt_before + r.checkpoint_seconds);
+  writeTimes(r.wall_seconds);
   file.setAttribute("steps_done", double(r.steps));
   if (r.failure.empty()) file.removeAttribute("failure");  // a resume that got through clears an old failure
   if (!r.stop_reason.empty()) {

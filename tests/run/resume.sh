@@ -3,7 +3,7 @@
 # SIGKILL and resumed (from the start checkpoint, and with --checkpoint-seconds
 # 0 from a checkpoint at every output, also after series.h5 was left
 # unreadable, and with a damaged fields.h5 moved aside), and a run stopped with SIGTERM and resumed, give time series
-# bit-identical to the uninterrupted run; status, timing and commit attributes; the mesh series (run.mesh_every) likewise; --no-csv; a corrupt checkpoint is refused and
+# bit-identical to the uninterrupted run; status, timing (summed over resumes) and commit attributes; the mesh series (run.mesh_every) likewise; --no-csv; a corrupt checkpoint is refused and
 # leaves the run directory untouched. usage: resume.sh path/to/softpair
 set -u
 sp="$1"
@@ -90,6 +90,7 @@ pid=$!
 wait_rows "$work/C" 15
 kill -TERM $pid; wait $pid; rc=$?
 check "SIGTERM exits with status 4 (resumable)" '[ $rc -eq 4 ] && [ "$(attr "$work/C" status)" = interrupted ]'
+wall_first=$(attr "$work/C" wall_seconds_total)
 # A failure recorded by an earlier invocation (say, before a fix) is cleared
 # by a resume that gets through.
 /usr/bin/python3 -c 'import h5py, sys; h5py.File(sys.argv[1], "a").attrs["failure"] = "stale"' "$work/C/series.h5"
@@ -97,6 +98,12 @@ check "(a stale failure planted)" 'h5dump -a failure "$work/C/series.h5" > /dev/
 "$sp" run --resume "$work/C" > /dev/null 2>&1
 check "SIGTERM + resume is bit-identical" 'same_series "$work/A" "$work/C" && [ "$(attr "$work/C" status)" = finished ]'
 check "a resume that gets through clears a stale failure" '! h5dump -a failure "$work/C/series.h5" > /dev/null 2>&1'
+# The resume restores the checkpoint's copy of series.h5: the time the first
+# invocation spent must come back with it (it was lost so in session 16);
+# half of it at least: the seconds after the last checkpoint (writing it,
+# the final attributes) are not in the copy.
+check "the resumed run's wall time adds the first invocation's (wall_seconds_total)" \
+  'awk "BEGIN{exit !($(attr "$work/C" wall_seconds_total) >= $(attr "$work/C" wall_seconds) + 0.5 * $wall_first && $wall_first > 0)}"'
 
 # A corrupt checkpoint is refused and nothing in the directory changes. (B
 # has finished, and a finished run is never carried on, checkpoint or not:
