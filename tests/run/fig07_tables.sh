@@ -3,7 +3,10 @@
 # runs.tsv and convergence.tsv byte for byte; the sweep reads 549 distinct
 # runs, none the mirror duplicate of another (leading capsule on the
 # centreline and the lagging one below it), with every La x dx0 panel at 61
-# starts; the convergence table holds 20 starts at a = 8, eight at a = 12; the
+# starts; the convergence table holds 33 starts at a = 8 (20 + the 13 of
+# session 17), 21 at a = 12 (the eight Fig. 8 starts and those 13), the four
+# La = 10 Fig. 8 starts at a = 10 and a = 12 by the tight criterion, and every
+# finer run has its coarse partner (same start); the
 # pair-dynamics sets A, B, D regenerate and list their pairs and single capsules.
 # usage: fig07_tables.sh softpair repository-root
 set -u
@@ -22,8 +25,13 @@ check "no mirror duplicate (lead0 with a negative lag)" '! grep -q "_lead0_lag-"
 check "61 starts in each of the 9 panels" \
   '[ "$(sed "s/_lead.*//" <<<"$names" | sort | uniq -c | awk "\$1 == 61" | wc -l)" = 9 ]'
 conv=$("$sp" sweep "$root/reproductions/fig07/convergence.toml" --list --out "$work/none" 2>&1 | awk '{print $1}')
-check "convergence: 20 starts at a = 8, eight at a = 12" \
-  '[ "$(grep -c "_a8$" <<<"$conv")" = 20 ] && [ "$(grep -c "_a12$" <<<"$conv")" = 8 ]'
+check "convergence: 33 starts at a = 8, 21 at a = 12, four a = 10 / a = 12 tight pairs" \
+  '[ "$(grep -c "_a8$" <<<"$conv")" = 33 ] && [ "$(grep -c "_a12$" <<<"$conv")" = 21 ] &&
+   [ "$(grep -c "_a10$" <<<"$conv")" = 4 ] && [ "$(grep -c "_a12t$" <<<"$conv")" = 4 ]'
+partner() { local miss=0 n; for n in $(grep "$1\$" <<<"$conv"); do
+  grep -qx "${n%$1}$2" <<<"$conv" || { echo "  no partner for $n"; miss=1; }; done; return $miss; }
+check "every a = 12 run has its a = 8 partner, every tight a = 12 its a = 10" \
+  'partner _a12 _a8 && partner _a12t _a10'
 # The pair-dynamics sets (issue 17): ../fig09/make_tables.py writes sets A, B, D.
 mkdir -p "$work/sets/fig09" "$work/sets/fig16" "$work/sets/fig11"
 cp "$root/reproductions/fig09/make_tables.py" "$work/sets/fig09/"
