@@ -9,10 +9,12 @@
 //
 // usage: capsule_settle [--kernel 2pt|3pt|4pt] [--a A] [--box L/a] [--faces N]
 //                       [--re Re_S] [--ca Ca_S] [--precision fp64|fp32]
-//                       [--mesh-radius-offset D] [--max-steps N]
+//                       [--mesh-radius-offset D] [--max-steps N] [--tau T]
 // Re_S = U_S a / nu and Ca_S = mu U_S / kappa_s with U_S = F/(6 pi mu a), the
 // unbounded Stokes speed of the nominal sphere. --mesh-radius-offset D builds
 // the mesh at a - D (the scene option numerics.hydrodynamic_radius_correction).
+// --tau (BGK, default 1): the kernel's smearing leaks through the viscous
+// layer, so delta depends on tau; a scene run at another tau needs its own.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,7 +33,7 @@ using namespace softpair;
 
 int main(int argc, char** argv) {
   std::string kernel = "3pt", precision = "fp64";
-  double a = 8, box_in_a = 8, re = 0.01, ca = 1e-3, offset = 0;
+  double a = 8, box_in_a = 8, re = 0.01, ca = 1e-3, offset = 0, tau = 1;
   long faces = 1280, max_steps = 200000;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -47,12 +49,14 @@ int main(int argc, char** argv) {
       else if (k == "--ca") ca = std::stod(v);
       else if (k == "--mesh-radius-offset") offset = std::stod(v);
       else if (k == "--max-steps") max_steps = std::stol(v);
+      else if (k == "--tau") tau = std::stod(v);
       else throw std::invalid_argument("unknown option " + k);
     }
     int level = 0;
     while (20 * (1L << (2 * level)) < faces) ++level;
     if (20 * (1L << (2 * level)) != faces) throw std::invalid_argument("--faces must be 20*4^k");
-    const double pi = 3.141592653589793, tau = 1, nu = (tau - 0.5) / 3;
+    if (!(tau > 0.51 && tau < 10)) throw std::invalid_argument("--tau must lie in (0.51, 10)");
+    const double pi = 3.141592653589793, nu = (tau - 0.5) / 3;
     const long n = std::lround(box_in_a * a);
     const double U_S = re * nu / a, F = 6 * pi * nu * a * U_S, kappa_s = nu * U_S / ca;
     const coupling::Vec3 force{0, 0, -F};

@@ -37,10 +37,17 @@ declare -A cases=(
   # The scene option numerics.hydrodynamic_radius_correction: the mesh at a - delta.
   [k3_a6_box8_corr0.45]="--kernel 3pt --a 6 --box 8 --mesh-radius-offset 0.45"
   [k3_a8_box8_corr0.45]="--kernel 3pt --a 8 --box 8 --mesh-radius-offset 0.45"
+  # delta depends on tau (BGK): the Fig. 11 tier runs at tau = 1.5 (set B's
+  # duct in units of a is twice as large, so tau = 1 would halve Ma and double
+  # the steps); its correction keeps the paper's radius as the a = 8, tau = 1
+  # tier does: delta(8, 1.5) - (8/16) delta(16, 1) (README section 3).
+  [k3_a8_box8_tau1.5]="--kernel 3pt --a 8 --box 8 --tau 1.5"
+  [k3_a8_box8_tau0.8]="--kernel 3pt --a 8 --box 8 --tau 0.8"
+  [k3_a8_box8_tau1.5_corr0.042]="--kernel 3pt --a 8 --box 8 --tau 1.5 --mesh-radius-offset 0.042"
 )
 order=(k3_a6_box8 k2_a6_box8 k4_a6_box8 k3_a8_box8 k2_a8_box8 k4_a8_box8 k3_a6_box12 k3_a6_box8_5120
        k3_a6_box8_re0.002 k3_a6_box8_corr0.45 k3_a8_box8_corr0.45 k3_a12_box8 k3_a8_box8_5120
-       k2_a12_box8 k4_a12_box8 k3_a16_box8)
+       k2_a12_box8 k4_a12_box8 k3_a16_box8 k3_a8_box8_tau1.5 k3_a8_box8_tau0.8 k3_a8_box8_tau1.5_corr0.042)
 [ $# -gt 0 ] && order=("$@")
 for c in "${order[@]}"; do
   [ -n "${cases[$c]+x}" ] || { echo "unknown case $c" >&2; exit 2; }
