@@ -13,8 +13,8 @@
 // Re_S = U_S a / nu and Ca_S = mu U_S / kappa_s with U_S = F/(6 pi mu a), the
 // unbounded Stokes speed of the nominal sphere. --mesh-radius-offset D builds
 // the mesh at a - D (the scene option numerics.hydrodynamic_radius_correction).
-// --tau (BGK, default 1): the kernel's smearing leaks through the viscous
-// layer, so delta depends on tau; a scene run at another tau needs its own.
+// --tau (BGK, default 1): delta depends on tau (0.445, 0.393, 0.221 at
+// tau = 0.8, 1, 1.5; README), so a scene at another tau needs its own.
 #include <chrono>
 #include <cmath>
 #include <cstdio>

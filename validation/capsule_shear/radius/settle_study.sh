@@ -40,7 +40,7 @@ declare -A cases=(
   # delta depends on tau (BGK): the Fig. 11 tier runs at tau = 1.5 (set B's
   # duct in units of a is twice as large, so tau = 1 would halve Ma and double
   # the steps); its correction keeps the paper's radius as the a = 8, tau = 1
-  # tier does: delta(8, 1.5) - (8/16) delta(16, 1) (README section 3).
+  # tier does: delta(8, 1.5) - (8/16) delta(16, 1) (README section 2, 'δ and τ').
   [k3_a8_box8_tau1.5]="--kernel 3pt --a 8 --box 8 --tau 1.5"
   [k3_a8_box8_tau0.8]="--kernel 3pt --a 8 --box 8 --tau 0.8"
   [k3_a8_box8_tau1.5_corr0.042]="--kernel 3pt --a 8 --box 8 --tau 1.5 --mesh-radius-offset 0.042"
