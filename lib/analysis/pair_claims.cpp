@@ -256,6 +256,40 @@ std::vector<PaperClaim> claimsAgainstDx0(const std::vector<PairSetRow>& pairs) {
   return out;
 }
 
+std::vector<PaperClaim> claimsAtWeakConfinement(const std::vector<PairSetRow>& pairs, const std::vector<SingleRow>& singles) {
+  std::vector<PaperClaim> out;
+  const std::string what = "pairs from every dx0 migrate off-centre and form stable pairs";
+  const std::string rule = "every pair stable, both |z_eq| >= " + num(kCentrelineTolH) + "h, on opposite sides";
+  if (pairs.size() < 2) {
+    out.push_back(missing(what, "yes", "fewer than 2 pairs finished"));
+  } else {
+    bool all = true;
+    std::string ours;
+    for (const auto* r : sortedBy(pairs, &PairSetRow::dx0_a)) {
+      const bool stable = r->d.c.stability == PairStability::Stable;
+      const bool off = !centred(r->d.z_lead_eq_h) && !centred(r->d.z_lag_eq_h) && r->d.z_lead_eq_h * r->d.z_lag_eq_h < 0;
+      all = all && stable && off;
+      ours += (ours.empty() ? "" : "; ") + std::string("dx0 ") + num(r->dx0_a) + "a: " +
+              (r->d.c.stability == PairStability::None ? "not captured" : name(r->d.c.stability)) + ", z_eq " +
+              num(r->d.z_lead_eq_h) + "h / " + num(r->d.z_lag_eq_h) + "h, dx_eq " + num(r->d.dx_eq_a) + "a";
+    }
+    out.push_back(claim(what, "yes", ours, all, rule));
+  }
+  const std::string swhat = "the single capsule settles off-centre";
+  if (singles.empty()) {
+    out.push_back(missing(swhat, "yes (expected)", "no single capsule finished"));
+  } else {
+    bool all = true;
+    std::string ours;
+    for (const auto& s : singles) {
+      all = all && !centred(s.z_eq_h);
+      ours += (ours.empty() ? "" : "; ") + std::string("z_eq ") + num(s.z_eq_h) + "h (from " + num(s.z0_h) + "h)";
+    }
+    out.push_back(claim(swhat, "yes (expected)", ours, all, "|z_eq| >= " + num(kCentrelineTolH) + "h"));
+  }
+  return out;
+}
+
 std::vector<PaperClaim> claimsAgainstZ0(const std::vector<PairSetRow>& pairs) {
   std::vector<PaperClaim> out;
   const auto rows = sortedBy(pairs, &PairSetRow::z0_lead_h);

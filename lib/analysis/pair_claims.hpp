@@ -2,7 +2,7 @@
 // The paper's statements about how pairs settle (§4.3-4.5, issue 17 item 3),
 // each as our number against the paper's, with the rule that judges it. Pure
 // functions on the per-pair results of one set (analysis/pair_dynamics.hpp):
-// set A varies La, set C dx0, set D z0.
+// set A varies La, set C dx0, set D z0; set B (chi = 0.2) tests one claim.
 #include <string>
 #include <vector>
 
@@ -31,6 +31,9 @@ constexpr double kCentrelineTolH = 0.05;
 std::vector<PaperClaim> claimsAgainstLa(const std::vector<PairSetRow>& pairs, const std::vector<SingleRow>& singles);
 std::vector<PaperClaim> claimsAgainstDx0(const std::vector<PairSetRow>& pairs);
 std::vector<PaperClaim> claimsAgainstZ0(const std::vector<PairSetRow>& pairs);
+// Set B (Fig. 11): at chi = 0.2 every pair settles off-centre (both capsules,
+// on opposite sides) as a stable pair, and the single capsule off-centre too.
+std::vector<PaperClaim> claimsAtWeakConfinement(const std::vector<PairSetRow>& pairs, const std::vector<SingleRow>& singles);
 
 // Spearman's rank correlation of y against x (ties get their mean rank); NaN for fewer than 3 points.
 double rankCorrelation(const std::vector<double>& x, const std::vector<double>& y);

@@ -23,6 +23,12 @@ PairVary parsePairVary(const std::string& s) {
   throw std::invalid_argument("--vary '" + s + "': one of La, z0, dx0");
 }
 
+PairClaimSet parsePairClaimSet(const std::string& s) {
+  if (s == "varied") return PairClaimSet::Varied;
+  if (s == "confinement") return PairClaimSet::Confinement;
+  throw std::invalid_argument("--claims '" + s + "': one of varied, confinement");
+}
+
 namespace {
 
 struct Single {
@@ -63,7 +69,7 @@ std::string triple(const std::array<double, 3>& v) {
 }  // namespace
 
 PairDynamicsSummary summarisePairDynamics(const std::vector<run::RunRecord>& runs, PairVary vary,
-                                          const PairDynamicsOptions& opt) {
+                                          const PairDynamicsOptions& opt, PairClaimSet claim_set) {
   PairDynamicsSummary out;
   std::vector<Single> singles;
   struct Pair {
@@ -177,7 +183,8 @@ PairDynamicsSummary summarisePairDynamics(const std::vector<run::RunRecord>& run
     std::vector<SingleRow> srows;
     for (const auto& sg : singles)
       if (!sg.failed) srows.push_back({sg.la, sg.z0_h, sg.z_eq_h});
-    const auto claims = vary == PairVary::La ? claimsAgainstLa(rows, srows)
+    const auto claims = claim_set == PairClaimSet::Confinement ? claimsAtWeakConfinement(rows, srows)
+                        : vary == PairVary::La ? claimsAgainstLa(rows, srows)
                         : vary == PairVary::Dx0 ? claimsAgainstDx0(rows)
                                                 : claimsAgainstZ0(rows);
     for (std::size_t i = 0; i < claims.size(); ++i)

@@ -16,6 +16,10 @@ namespace softpair::analysis {
 
 enum class PairVary { La, Z0, Dx0 };
 PairVary parsePairVary(const std::string& s);  // "La", "z0" or "dx0"; throws naming the value
+// Which of the paper's statements the set judges: those of the parameter it
+// varies (sets A, C, D), or set B's one claim about weaker confinement.
+enum class PairClaimSet { Varied, Confinement };
+PairClaimSet parsePairClaimSet(const std::string& s);  // "varied" or "confinement"; throws naming the value
 
 struct PairDynamicsSummary {
   std::string json, table;
@@ -23,6 +27,7 @@ struct PairDynamicsSummary {
 };
 
 PairDynamicsSummary summarisePairDynamics(const std::vector<run::RunRecord>& runs, PairVary vary,
-                                          const PairDynamicsOptions& opt = {});
+                                          const PairDynamicsOptions& opt = {},
+                                          PairClaimSet claim_set = PairClaimSet::Varied);
 
 }  // namespace softpair::analysis

@@ -67,7 +67,8 @@ commands:
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
              --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
   analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair|pair-dynamics|pair-outlines|critical-la --out DIR RUN_DIR...
-             (pair-dynamics: --vary La|z0|dx0, the parameter the figure varies)
+             (pair-dynamics: --vary La|z0|dx0, the parameter the figure varies;
+             --claims varied|confinement, the paper's statements it judges)
              [--reference CSV --reference-run NAME --reference-strain-max S]
              (duct-migration: --reference-run NAME adds errors against that run)
   version    print the git commit and build
@@ -336,7 +337,9 @@ int analyse(cli::Args& a) {
   ref.run = a.text("reference-run", "");
   ref.strain_max = a.number("reference-strain-max", ref.strain_max);
   const std::string out = a.text("out", "");
-  const std::string vary = a.text("vary", "La");
+  // parsed before any run is read: a bad value is refused naming itself
+  const auto vary = analysis::parsePairVary(a.text("vary", "La"));
+  const auto claims = analysis::parsePairClaimSet(a.text("claims", "varied"));
   auto args = a.positionals();
   a.finish();
   if (args.empty()) throw std::invalid_argument("analyse needs a kind: shear-pair, speed-accuracy, duct-migration, duct-pair, pair-dynamics, pair-outlines or critical-la");
@@ -387,7 +390,7 @@ int analyse(cli::Args& a) {
     return 0;
   }
   if (kind == "pair-dynamics") {
-    const auto s = analysis::summarisePairDynamics(runs, analysis::parsePairVary(vary));
+    const auto s = analysis::summarisePairDynamics(runs, vary, {}, claims);
     io::writeTextAtomically(out + "/summary.json", s.json);
     io::writeTextAtomically(out + "/dynamics.dat", s.table);
     std::printf("pair-dynamics: %d pairs (%d stable), %d single capsules, %d failed -> %s/summary.json, dynamics.dat\n",

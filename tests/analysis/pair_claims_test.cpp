@@ -117,3 +117,35 @@ TEST(PairClaims, LateralStartSet) {
   for (auto& r : rows) r.d.z_lead_eq_h = 0.4, r.d.z_lag_eq_h = -0.4;
   EXPECT_FALSE(find(claimsAgainstZ0(rows), "La = 90: z_eq").agrees);
 }
+
+TEST(PairClaims, WeakConfinementSet) {
+  // Set B built to agree: two stable pairs on opposite sides off-centre, the single off-centre.
+  std::vector<PairSetRow> rows;
+  for (double d : {6.0, 3.0}) {
+    PairSetRow r;
+    r.la = 15, r.dx0_a = d, r.z0_lead_h = 0.2, r.z0_lag_h = -0.2;
+    r.d.c.stability = PairStability::Stable;
+    r.d.z_lead_eq_h = 0.21, r.d.z_lag_eq_h = -0.22, r.d.dx_eq_a = 2.8;
+    rows.push_back(r);
+  }
+  const std::vector<SingleRow> singles{{15, 0.2, 0.19}};
+  auto claims = claimsAtWeakConfinement(rows, singles);
+  ASSERT_EQ(claims.size(), 2u);
+  EXPECT_TRUE(allAgree(claims));
+  const auto& c = find(claims, "pairs from every dx0");
+  EXPECT_LT(c.ours.find("dx0 3a"), c.ours.find("dx0 6a"));  // listed by dx0
+  // one pair partially stable on the centreline: the claim fails
+  auto b = rows;
+  b[1].d.c.stability = PairStability::PartiallyStable, b[1].d.z_lead_eq_h = 0.01, b[1].d.z_lag_eq_h = -0.01;
+  EXPECT_FALSE(find(claimsAtWeakConfinement(b, singles), "pairs from every dx0").agrees);
+  // stable, off-centre, but both on one side: not the paper's pair
+  b = rows;
+  b[0].d.z_lag_eq_h = 0.22;
+  EXPECT_FALSE(find(claimsAtWeakConfinement(b, singles), "pairs from every dx0").agrees);
+  // the single capsule on the centreline
+  EXPECT_FALSE(find(claimsAtWeakConfinement(rows, {{15, 0.2, 0.01}}), "the single capsule").agrees);
+  // too few runs: not evaluated rather than judged
+  claims = claimsAtWeakConfinement({rows[0]}, {});
+  EXPECT_FALSE(claims[0].evaluated);
+  EXPECT_FALSE(claims[1].evaluated);
+}

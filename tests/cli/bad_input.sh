@@ -29,4 +29,7 @@ expect "tau = 0.400000 must be > 1/2" demo --tau 0.4 --out /nonexistent/never-wr
 # A scene key's refusal: the key named, exit 2, nothing run.
 scene=$(dirname "$0")/../../data/scenes/capsule_shear_reduced.toml
 expect "numerics.hydrodynamic_radius_correction" check "$scene" --set numerics.hydrodynamic_radius_correction=-1
+# analyse's options, refused before any run is read
+expect "--vary 'zz': one of La, z0, dx0" analyse pair-dynamics --vary zz --out /nonexistent/never-written /nonexistent/run
+expect "--claims 'all': one of varied, confinement" analyse pair-dynamics --claims all --out /nonexistent/never-written /nonexistent/run
 exit $fail
