@@ -43,11 +43,12 @@ declare -A cases=(
   # tier does: delta(8, 1.5) - (8/16) delta(16, 1) (README section 2, 'δ and τ').
   [k3_a8_box8_tau1.5]="--kernel 3pt --a 8 --box 8 --tau 1.5"
   [k3_a8_box8_tau0.8]="--kernel 3pt --a 8 --box 8 --tau 0.8"
+  [k3_a8_box8_tau0.75]="--kernel 3pt --a 8 --box 8 --tau 0.75"
   [k3_a8_box8_tau1.5_corr0.042]="--kernel 3pt --a 8 --box 8 --tau 1.5 --mesh-radius-offset 0.042"
 )
 order=(k3_a6_box8 k2_a6_box8 k4_a6_box8 k3_a8_box8 k2_a8_box8 k4_a8_box8 k3_a6_box12 k3_a6_box8_5120
        k3_a6_box8_re0.002 k3_a6_box8_corr0.45 k3_a8_box8_corr0.45 k3_a12_box8 k3_a8_box8_5120
-       k2_a12_box8 k4_a12_box8 k3_a16_box8 k3_a8_box8_tau1.5 k3_a8_box8_tau0.8 k3_a8_box8_tau1.5_corr0.042)
+       k2_a12_box8 k4_a12_box8 k3_a16_box8 k3_a8_box8_tau1.5 k3_a8_box8_tau0.8 k3_a8_box8_tau1.5_corr0.042 k3_a8_box8_tau0.75)
 [ $# -gt 0 ] && order=("$@")
 for c in "${order[@]}"; do
   [ -n "${cases[$c]+x}" ] || { echo "unknown case $c" >&2; exit 2; }
