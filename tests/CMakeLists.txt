@@ -74,6 +74,7 @@ add_test(NAME run_half_box COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/half_box.sh $
 set_tests_properties(run_half_box PROPERTIES TIMEOUT 300)
 # Stop when decided: bit-identical to the unstopped run up to the stop (issue 13).
 add_test(NAME run_stop_when COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/stop_when.sh $<TARGET_FILE:softpair>)
+add_test(NAME run_extend COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/extend.sh $<TARGET_FILE:softpair>)
 set_tests_properties(run_stop_when PROPERTIES TIMEOUT 300)
 # The hydrodynamic radius correction shrinks the mesh a run builds (issue 15).
 add_test(NAME run_radius_correction COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/radius_correction.sh $<TARGET_FILE:softpair>)

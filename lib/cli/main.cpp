@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -54,6 +55,7 @@ commands:
              rungs: fluid, membrane, capsule-shear, shear-pair, duct-migration
   run        run a scene: run SCENE.toml [--out DIR] [--set section.key=value ...] [--no-csv]
              or continue one: run --resume DIR (SIGINT/SIGTERM checkpoint and stop, exit 4)
+             [--extend T]: first lengthen an interrupted run to T (advection times or strain)
              --checkpoint-seconds S   wall time between checkpoints (default 300; 0 = every output)
   sweep      run a figure's run table: sweep SWEEP.toml [--tier T] [--out DIR] [-j N]
              [--checkpoint-seconds S] [--list] [--no-post] [--only P,...] (reproductions/README.md):
@@ -195,8 +197,11 @@ int runCommand(cli::Args& a) {
   opt.interrupt = &g_interrupt;
   const std::string out = a.text("out", "");
   const auto resume = a.value("resume");
+  const double extend_to = a.number("extend", NAN);  // NaN: not given (a given one must be finite)
+  const bool extend = !std::isnan(extend_to);
   const auto files = a.positionals();
   a.finish();
+  if (extend && !resume) throw std::invalid_argument("--extend T lengthens a run being resumed: give --resume DIR");
   std::string dir;
   scene::Scene s;
   if (resume) {
@@ -204,6 +209,7 @@ int runCommand(cli::Args& a) {
       throw std::invalid_argument("--resume DIR takes the scene and overrides stored in DIR; give nothing else");
     dir = *resume;
     opt.resume = true;
+    if (extend) run::extendRun(dir, extend_to);
     opt.overrides = run::readOverrides(dir);
     s = scene::loadScene(run::sceneCopyPath(dir), opt.overrides);
   } else {

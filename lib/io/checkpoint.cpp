@@ -96,6 +96,24 @@ void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const 
   writeFileAtomically(path, b);  // the old checkpoint stays until the rename
 }
 
+void rekeyCheckpoint(const std::string& path, std::uint64_t from, std::uint64_t to) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint " + path);
+  std::string b = readFileBytes(path);
+  const bool v1 = b.size() >= sizeof kMagic && std::memcmp(b.data(), kMagicV1, sizeof kMagic) == 0;
+  if (b.size() < sizeof kMagic + 16 || (!v1 && std::memcmp(b.data(), kMagic, sizeof kMagic) != 0))
+    throw std::runtime_error("checkpoint " + path + " is not a SoftPair checkpoint (bad magic)");
+  std::uint64_t sum, hash;
+  std::memcpy(&sum, b.data() + b.size() - 8, 8);
+  if (fnv1a(b.data(), b.size() - 8) != sum) throw std::runtime_error("checkpoint " + path + " is corrupt (checksum mismatch)");
+  std::memcpy(&hash, b.data() + sizeof kMagic, 8);
+  if (hash != from)
+    throw std::runtime_error("checkpoint " + path + " belongs to a different scene (or different --set overrides)");
+  std::memcpy(b.data() + sizeof kMagic, &to, 8);
+  sum = fnv1a(b.data(), b.size() - 8);
+  std::memcpy(b.data() + b.size() - 8, &sum, 8);
+  writeFileAtomically(path, b);
+}
+
 CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_scene_hash, lattice::Fluid& fluid,
                               std::vector<std::vector<membrane::Vec3>>& positions) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint " + path);

@@ -39,4 +39,10 @@ void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const 
 CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_scene_hash, lattice::Fluid& fluid,
                               std::vector<std::vector<membrane::Vec3>>& positions);
 
+// Re-keys the checkpoint at `path` from scene hash `from` to `to` (a run whose
+// bound was lengthened: run::extendRun), keeping its state byte for byte and
+// renewing the checksum; refused, naming the reason, if it is not a valid
+// checkpoint of `from`. Written atomically.
+void rekeyCheckpoint(const std::string& path, std::uint64_t from, std::uint64_t to);
+
 }  // namespace softpair::io

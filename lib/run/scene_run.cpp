@@ -3,6 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -43,12 +44,49 @@ std::vector<std::string> readOverrides(const std::string& out_dir) {
   return o;
 }
 
+std::uint64_t sceneHash(const std::string& source, const std::vector<std::string>& overrides) {
+  std::string joined = source;
+  for (const auto& o : overrides) joined += "\n--set " + o;
+  return io::fnv1a(joined);
+}
+
+void extendRun(const std::string& out_dir, double new_end) {
+  namespace fs = std::filesystem;
+  const std::string why = "cannot extend " + out_dir + ": ";
+  std::string failure;
+  const std::string status = runStatus(out_dir, &failure);
+  if (status == "missing") throw std::runtime_error(why + "no series.h5 (not a run directory, or never started)");
+  if (!failure.empty()) throw std::runtime_error(why + "it failed (" + failure + ")");
+  if (status == "finished")
+    throw std::runtime_error(why + "it has finished, and a finished run keeps no checkpoint; run it again with the longer bound");
+  if (!fs::exists(checkpointPath(out_dir))) throw std::runtime_error(why + "no checkpoint");
+  const std::string source_path = sceneCopyPath(out_dir);
+  const auto old_overrides = readOverrides(out_dir);
+  const scene::Scene old_scene = scene::loadScene(source_path, old_overrides);
+  if (old_scene.run_steps > 0) throw std::runtime_error(why + "its length is set by run.steps");
+  const std::string unit = old_scene.kind == scene::Kind::Shear ? "strain" : "advection_times";
+  if (!(new_end > old_scene.run_length))
+    throw std::runtime_error(why + "the new end " + std::to_string(new_end) + " is not beyond run." + unit + " = " +
+                             std::to_string(old_scene.run_length));
+  auto new_overrides = old_overrides;
+  char value[64];
+  std::snprintf(value, sizeof value, "%.17g", new_end);
+  new_overrides.push_back("run." + unit + "=" + value);
+  const scene::Scene new_scene = scene::loadScene(source_path, new_overrides);  // refuses a bad value, naming it
+  const auto d_old = scene::derive(old_scene), d_new = scene::derive(new_scene);
+  if (d_new.output_steps != d_old.output_steps || d_new.snapshot_outputs != d_old.snapshot_outputs)
+    throw std::runtime_error(why + "its output cadence follows its length; give run.output_every (and run.snapshot_every) explicitly");
+  const std::string source = old_scene.source;
+  io::rekeyCheckpoint(checkpointPath(out_dir), sceneHash(source, old_overrides), sceneHash(source, new_overrides));
+  std::string text;
+  for (const auto& o : new_overrides) text += o + "\n";
+  io::writeFileAtomically(overridesPath(out_dir), text);
+}
+
 RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::string& out_dir,
                     const RunOptions& options, const std::function<void(double, double, double)>& progress) {
   namespace fs = std::filesystem;
-  std::string joined = s.source;
-  for (const auto& o : options.overrides) joined += "\n--set " + o;
-  const std::uint64_t scene_hash = io::fnv1a(joined);
+  const std::uint64_t scene_hash = sceneHash(s.source, options.overrides);
   const std::string h5path = (fs::path(out_dir) / "series.h5").string();
   // A finished run (its full length, or stopped once decided) is never carried on.
   if (options.resume && runStatus(out_dir) == "finished") {

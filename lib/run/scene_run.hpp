@@ -50,6 +50,19 @@ std::string sceneCopyPath(const std::string& out_dir);
 std::string overridesPath(const std::string& out_dir);
 std::string checkpointPath(const std::string& out_dir);
 std::vector<std::string> readOverrides(const std::string& out_dir);
+// What a checkpoint is keyed to: the scene text and its overrides.
+std::uint64_t sceneHash(const std::string& source, const std::vector<std::string>& overrides);
+
+// Lengthens an interrupted run to `new_end` (the scene's time unit: run.strain
+// or run.advection_times): appends run.<unit>=new_end to its overrides and
+// re-keys its checkpoint to them, so that --resume (or a sweep whose tier now
+// says new_end) carries on from the checkpoint. Nothing before the old end
+// depends on the end, so the series equals a run started with the longer
+// bound. Refused, naming the reason and changing nothing, for a finished or
+// failed run (finished runs keep no checkpoint: run again), a run without a
+// checkpoint, one bounded by run.steps, a new end not beyond the old one, or
+// one whose output cadence follows its length (set run.output_every).
+void extendRun(const std::string& out_dir, double new_end);
 
 // `progress(fraction, scene_time, mlups)` is called at every output.
 RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::string& out_dir,

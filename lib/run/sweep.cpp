@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -402,6 +403,29 @@ void moveAside(const std::string& out, Entry& e, const std::string& why) {
   e.state = "missing";
 }
 
+// The one change an interrupted run takes on without starting again: a
+// longer bound (run.advection_times, or run.strain), all else the same. It is
+// lengthened (run::extendRun) and resumed. Returns the new end, or NaN.
+double lengthenedTo(const Entry& e) {
+  if (e.state != "interrupted" || !fs::exists(checkpointPath(e.dir)) || !fs::exists(overridesPath(e.dir)) ||
+      readText(sceneCopyPath(e.dir)) != e.row.scene_text)
+    return NAN;
+  try {
+    const auto stored = readOverrides(e.dir);
+    const auto was = scene::parseScene(e.row.scene_text, e.row.scene_path, stored);
+    const auto now = scene::parseScene(e.row.scene_text, e.row.scene_path, e.row.overrides);
+    if (was.run_steps > 0 || now.run_steps > 0 || !(now.run_length > was.run_length)) return NAN;
+    const std::string key = std::string("run.") + (now.kind == scene::Kind::Shear ? "strain" : "advection_times") + "=";
+    const auto without = [&](std::vector<std::string> l) {
+      l.erase(std::remove_if(l.begin(), l.end(), [&](const std::string& o) { return o.rfind(key, 0) == 0; }), l.end());
+      return l;
+    };
+    return sameOverrides(without(stored), without(e.row.overrides)) ? now.run_length : NAN;
+  } catch (const std::exception&) {
+    return NAN;  // stored overrides today's scene code no longer reads: stale
+  }
+}
+
 // A run's lock, outside its directory (moving a stale directory aside keeps
 // it): -1 when another sweep or task holds it. flock works across the nodes of
 // a cluster on NFS (Linux emulates it with POSIX locks there).
@@ -542,10 +566,15 @@ int runSweep(const SweepSpec& spec, const SweepOptions& opt) {
                         sameOverrides(readOverrides(e.dir), e.row.overrides);
       // A row --only leaves out is read, not touched: a stale one stays where
       // it is (reported stale, not finished) until a sweep that selects it.
+      const double lengthen = same ? NAN : lengthenedTo(e);
       if (opt.list || !selected) {
-        if (!same && e.state != "missing") e.state = "stale (" + e.state + ")";
+        if (!same && e.state != "missing" && std::isnan(lengthen)) e.state = "stale (" + e.state + ")";
       } else if (e.state == "missing" || e.state == "unreadable") {
         moveAside(out, e, e.state == "missing" ? "no series.h5 (the run never started)" : "series.h5 unreadable");
+      } else if (!std::isnan(lengthen)) {
+        extendRun(e.dir, lengthen);
+        std::fprintf(stderr, "sweep: %s: its bound is now %g; lengthened, resuming it from its checkpoint\n",
+                     e.row.name.c_str(), lengthen);
       } else if (!same) {
         moveAside(out, e, "its scene or overrides differ from the sweep's");
       } else if (e.state == "interrupted" && !fs::exists(checkpointPath(e.dir))) {
