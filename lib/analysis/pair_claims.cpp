@@ -276,8 +276,13 @@ std::vector<PaperClaim> claimsAtWeakConfinement(const std::vector<PairSetRow>& p
     out.push_back(claim(what, "yes", ours, all, rule));
   }
   const std::string swhat = "the single capsule settles off-centre";
+  const bool unsettled = std::any_of(singles.begin(), singles.end(), [](const SingleRow& s) { return !s.settled; });
   if (singles.empty()) {
     out.push_back(missing(swhat, "yes (expected)", "no single capsule finished"));
+  } else if (unsettled) {  // still moving at its bound: where it settles is not known
+    std::string where;
+    for (const auto& s : singles) where += (where.empty() ? "" : "; ") + std::string("z ") + num(s.z_eq_h) + "h";
+    out.push_back(missing(swhat, "yes (expected)", "a single capsule had not settled at its bound (" + where + ")"));
   } else {
     bool all = true;
     std::string ours;

@@ -18,6 +18,7 @@ struct PairSetRow {
 };
 struct SingleRow {
   double la = 0, z0_h = 0, z_eq_h = 0;
+  bool settled = true;  // met its settle rule before its bound
 };
 struct PaperClaim {
   std::string claim, paper, ours, rule;

@@ -182,7 +182,7 @@ PairDynamicsSummary summarisePairDynamics(const std::vector<run::RunRecord>& run
     }
     std::vector<SingleRow> srows;
     for (const auto& sg : singles)
-      if (!sg.failed) srows.push_back({sg.la, sg.z0_h, sg.z_eq_h});
+      if (!sg.failed) srows.push_back({sg.la, sg.z0_h, sg.z_eq_h, sg.settled});
     const auto claims = claim_set == PairClaimSet::Confinement ? claimsAtWeakConfinement(rows, srows)
                         : vary == PairVary::La ? claimsAgainstLa(rows, srows)
                         : vary == PairVary::Dx0 ? claimsAgainstDx0(rows)

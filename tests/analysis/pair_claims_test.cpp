@@ -144,6 +144,8 @@ TEST(PairClaims, WeakConfinementSet) {
   EXPECT_FALSE(find(claimsAtWeakConfinement(b, singles), "pairs from every dx0").agrees);
   // the single capsule on the centreline
   EXPECT_FALSE(find(claimsAtWeakConfinement(rows, {{15, 0.2, 0.01}}), "the single capsule").agrees);
+  // a single capsule still moving at its bound: not judged
+  EXPECT_FALSE(find(claimsAtWeakConfinement(rows, {{15, 0.2, 0.3, false}}), "the single capsule").evaluated);
   // too few runs: not evaluated rather than judged
   claims = claimsAtWeakConfinement({rows[0]}, {});
   EXPECT_FALSE(claims[0].evaluated);
