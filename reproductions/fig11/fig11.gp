@@ -19,6 +19,8 @@ do for [term in "pngcairo svg"] {
   set output "fig11b.".ext
   set title "Fig. 11(b): axial distance (tier ".res.")"
   set ylabel "{/Symbol d}x / a"; set autoscale y
+  # no pair finished yet (the single capsule alone): an empty panel, not an error
+  if (!ok("pair_dx3/pair.dat") && !ok("pair_dx6/pair.dat")) { set xrange [0:4000]; set yrange [0:10] }
   plot (ok("pair_dx3/pair.dat") ? "pair_dx3/pair.dat" : "/dev/null") using 1:2 with lines lw 2 lc rgb "#1f77b4" title "{/Symbol d}x_0 = 3a", \
        (ok("pair_dx6/pair.dat") ? "pair_dx6/pair.dat" : "/dev/null") using 1:2 with lines lw 2 lc rgb "#d62728" title "{/Symbol d}x_0 = 6a"
 }
