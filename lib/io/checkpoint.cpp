@@ -62,6 +62,21 @@ std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t h) {
   return h;
 }
 
+// A checkpoint's bytes, its magic (either version) and checksum verified;
+// refused naming the file otherwise.
+static std::string checkedBytes(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint " + path);
+  std::string b = readFileBytes(path);
+  const bool v1 = b.size() >= sizeof kMagic && std::memcmp(b.data(), kMagicV1, sizeof kMagic) == 0;
+  if (b.size() < sizeof kMagic + 16 || (!v1 && std::memcmp(b.data(), kMagic, sizeof kMagic) != 0))
+    throw std::runtime_error("checkpoint " + path + " is not a SoftPair checkpoint (bad magic)");
+  std::uint64_t stored;
+  std::memcpy(&stored, b.data() + b.size() - 8, 8);
+  if (fnv1a(b.data(), b.size() - 8) != stored)
+    throw std::runtime_error("checkpoint " + path + " is corrupt (checksum mismatch)");
+  return b;
+}
+
 void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const lattice::Fluid& fluid,
                      const std::vector<std::vector<membrane::Vec3>>& positions) {
   std::string b;
@@ -97,14 +112,8 @@ void writeCheckpoint(const std::string& path, const CheckpointInfo& info, const 
 }
 
 void rekeyCheckpoint(const std::string& path, std::uint64_t from, std::uint64_t to) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint " + path);
-  std::string b = readFileBytes(path);
-  const bool v1 = b.size() >= sizeof kMagic && std::memcmp(b.data(), kMagicV1, sizeof kMagic) == 0;
-  if (b.size() < sizeof kMagic + 16 || (!v1 && std::memcmp(b.data(), kMagic, sizeof kMagic) != 0))
-    throw std::runtime_error("checkpoint " + path + " is not a SoftPair checkpoint (bad magic)");
+  std::string b = checkedBytes(path);
   std::uint64_t sum, hash;
-  std::memcpy(&sum, b.data() + b.size() - 8, 8);
-  if (fnv1a(b.data(), b.size() - 8) != sum) throw std::runtime_error("checkpoint " + path + " is corrupt (checksum mismatch)");
   std::memcpy(&hash, b.data() + sizeof kMagic, 8);
   if (hash != from)
     throw std::runtime_error("checkpoint " + path + " belongs to a different scene (or different --set overrides)");
@@ -116,15 +125,8 @@ void rekeyCheckpoint(const std::string& path, std::uint64_t from, std::uint64_t 
 
 CheckpointInfo readCheckpoint(const std::string& path, std::uint64_t expected_scene_hash, lattice::Fluid& fluid,
                               std::vector<std::vector<membrane::Vec3>>& positions) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint " + path);
-  const std::string b = readFileBytes(path);
-  const bool v1 = b.size() >= sizeof kMagic && std::memcmp(b.data(), kMagicV1, sizeof kMagic) == 0;
-  if (b.size() < sizeof kMagic + 8 || (!v1 && std::memcmp(b.data(), kMagic, sizeof kMagic) != 0))
-    throw std::runtime_error("checkpoint " + path + " is not a SoftPair checkpoint (bad magic)");
-  std::uint64_t stored;
-  std::memcpy(&stored, b.data() + b.size() - 8, 8);
-  if (fnv1a(b.data(), b.size() - 8) != stored)
-    throw std::runtime_error("checkpoint " + path + " is corrupt (checksum mismatch)");
+  const std::string b = checkedBytes(path);
+  const bool v1 = std::memcmp(b.data(), kMagicV1, sizeof kMagic) == 0;
   std::size_t at = sizeof kMagic;
   CheckpointInfo info;
   info.scene_hash = get<std::uint64_t>(b, at, path);
