@@ -214,14 +214,15 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
         << ", \"converging\": " << jsonBool(c.converging);
     if (c.converging && c.converge_gamma > 0)
       o << ", \"converge_gamma_per_tad\": " << jsonNumber(c.converge_gamma)
-        << ", \"converge_gamma_err\": " << jsonNumber(c.converge_gamma_err);
+        << ", \"converge_gamma_err\": " << jsonNumber(c.converge_gamma_err)
+        << ", \"converge_span_tad\": " << jsonNumber(c.converge_span);
     o << ", \"tail_dx_a\": {\"mean\": " << jsonNumber(c.tail_dx_mean_a) << ", \"min\": " << jsonNumber(c.tail_dx_min_a)
       << ", \"max\": " << jsonNumber(c.tail_dx_max_a) << ", \"slope_per_tad\": " << jsonNumber(c.tail_dx_slope) << "}"
       << ", \"criteria\": {\"scatter_distance_a\": " << jsonNumber(crit.scatter_distance_a)
       << ", \"swap_margin_h\": " << jsonNumber(crit.swap_margin_h) << ", \"pass_margin_a\": " << jsonNumber(crit.pass_margin_a)
       << ", \"settle_window_tad\": " << jsonNumber(crit.settle_window)
       << ", \"settle_speed_a_per_tad\": " << jsonNumber(crit.settle_speed_a)
-      << ", \"converge_window_tad\": " << jsonNumber(crit.converge_window)
+      << ", \"converge_window_tad\": " << jsonNumber(crit.convergeWindow())
       << ", \"converge_band_a\": " << jsonNumber(crit.converge_band_a)
       << ", \"converge_min_swing_a\": " << jsonNumber(crit.converge_min_swing_a) << "}"
       << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << "}";

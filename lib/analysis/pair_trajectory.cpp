@@ -31,7 +31,8 @@ void PairCriteria::validate() const {
   need(h_over_a > 0 && std::isfinite(h_over_a), "h_over_a", "must be > 0");
   need(interaction_range_h > 0 && interaction_range_h * h_over_a < scatter_distance_a, "interaction_range_h",
        "must be > 0 and below the scatter distance");
-  need(converge_window > 0 && std::isfinite(converge_window), "converge_window", "must be > 0 advection times");
+  need(converge_window_hu > 0 && std::isfinite(converge_window_hu), "converge_window_hu", "must be > 0 (units of h / U_max)");
+  need(converge_window_max_factor >= 1 && std::isfinite(converge_window_max_factor), "converge_window_max_factor", "must be >= 1");
   need(converge_min_swing_a > 0 && std::isfinite(converge_min_swing_a), "converge_min_swing_a", "must be > 0");
   need(converge_band_a >= 0 && std::isfinite(converge_band_a), "converge_band_a", "must be >= 0");
 }
@@ -73,9 +74,9 @@ bool passed_any(const PairSeries& s, double offset, const PairCriteria& c) {
 // The paper's stable pairs converge (Table 3): a pair still ringing at its
 // maximum length, |dx| oscillating about a constant with a decaying
 // amplitude, is stable though the speed rule has not yet called it settled
-// (PairCriteria::converge_window). Fills r and returns true when it is.
+// (PairCriteria::convergeWindow). Fills r and returns true when it is.
 bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const PairCriteria& c, PairClass& r) {
-  const double t_from = s.t.back() - c.converge_window;
+  const double t_from = s.t.back() - c.convergeWindow();
   Curve tail;
   for (std::size_t i = 0; i < s.t.size(); ++i)
     if (s.t[i] >= t_from) tail.x.push_back(s.t[i]), tail.y.push_back(std::fabs(dx[i]));
@@ -103,15 +104,31 @@ bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const P
   char buf[240];
   if (std::max(band_dx, band_z) <= c.converge_band_a) {
     accept(r.tail_dx_mean_a);  // the last settle window's mean |dx|
+    r.converge_span = c.convergeWindow();
     std::snprintf(buf, sizeof buf,
                   "converged at the end: |dx| and z within %.3g a and %.3g a over the last %.4g t_ad (band %.3g a), "
                   "|dx| = %.4g a",
-                  band_dx, band_z, c.converge_window, c.converge_band_a, r.tail_dx_mean_a);
+                  band_dx, band_z, c.convergeWindow(), c.converge_band_a, r.tail_dx_mean_a);
     r.reason = buf;
     return true;
   }
-  const auto extrema = findExtrema(tail, c.converge_min_swing_a);
-  if (extrema.size() < 4) return false;
+  auto extrema = findExtrema(tail, c.converge_min_swing_a);
+  // A ring slower than the window (fewer than four extrema: 1.5 periods) is
+  // judged over its last four, found within converge_window_max_factor
+  // windows: a damped ring is stable whatever its period, but only on four
+  // extrema, the fewest that leave the fit a degree of freedom.
+  double window = c.convergeWindow();
+  if (extrema.size() < 4) {
+    Curve longer;
+    for (std::size_t i = 0; i < s.t.size(); ++i)
+      if (s.t[i] >= s.t.back() - c.converge_window_max_factor * window)
+        longer.x.push_back(s.t[i]), longer.y.push_back(std::fabs(dx[i]));
+    if (longer.x.size() < 3) return false;
+    extrema = findExtrema(longer, c.converge_min_swing_a);
+    if (extrema.size() < 4) return false;
+    extrema.erase(extrema.begin(), extrema.end() - 4);
+    window = s.t.back() - extrema.front().t;
+  }
   DampingFit fit;
   try {
     fit = fitDamping(extrema, 0);
@@ -120,16 +137,17 @@ bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const P
   }
   // Significantly damped, and by at least half over the window (an undamped
   // ring fits gamma ~ 0 with a tiny error on clean data).
-  if (!fit.converged || !(fit.gamma > 3 * fit.gamma_err) || !(fit.gamma * c.converge_window >= std::log(2.0)) ||
+  if (!fit.converged || !(fit.gamma > 3 * fit.gamma_err) || !(fit.gamma * window >= std::log(2.0)) ||
       !std::isfinite(fit.y_eq))
     return false;
   accept(fit.y_eq);
   r.converge_gamma = fit.gamma;
   r.converge_gamma_err = fit.gamma_err;
+  r.converge_span = window;
   std::snprintf(buf, sizeof buf,
                 "converging at the end: |dx| rings about %.4g a, its amplitude decaying at %.3g +- %.2g per t_ad "
                 "(%d extrema over the last %.4g t_ad)",
-                fit.y_eq, fit.gamma, fit.gamma_err, fit.points, c.converge_window);
+                fit.y_eq, fit.gamma, fit.gamma_err, fit.points, window);
   r.reason = buf;
   return true;
 }

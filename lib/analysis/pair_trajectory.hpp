@@ -48,7 +48,8 @@ struct PairCriteria {
   // Converging at the end (the paper's "stable": the distance "becomes
   // constant after some time", Table 3): a pair not yet settled at its
   // maximum length whose |dx| still rings about a constant with a decaying
-  // amplitude. Over the last converge_window t_ad, the extrema of |dx|
+  // amplitude. Over the last convergeWindow() t_ad (or the last four extrema,
+  // below), the extrema of |dx|
   // (swings of at least converge_min_swing_a) are fitted with
   // A exp(-gamma (t - t0)) + dx_eq (analysis/oscillation.hpp, fitDamping):
   // converging when there are at least 4, gamma exceeds 3 standard errors
@@ -60,7 +61,17 @@ struct PairCriteria {
   // the jitter the lattice leaves in the capsules' centroids (+-0.001a at
   // a = 8, where the speed rule between outputs 2 t_ad apart can fail for
   // ever: Fig. 9's La = 36 and 125 pairs at 2000 t_ad, fig09 README).
-  double converge_window = 500;
+  // The window is set in h / U_max, the time the duct's shear sets (relative
+  // speed of two capsules ~ (U/h) dz): 200 h/U = 500 t_ad at chi = a/h = 0.4,
+  // where it was chosen; 1000 t_ad at chi = 0.2 (Fig. 11), whose pairs ring
+  // with periods of 130 h/U against 170 h/U at chi = 0.4, La = 15 (fig11 README).
+  double converge_window_hu = 200;
+  double convergeWindow() const { return converge_window_hu * h_over_a; }  // t_ad (t_ad = a / U_max)
+  // A ring with fewer than four extrema in the window is fitted over its last
+  // four if they lie within this many windows (the amplitude must then halve
+  // over their span): Fig. 11's pairs ring with a period of 650 t_ad = 130
+  // h/U, so four extrema (1.5 periods) need 195 h/U, as long as the window.
+  double converge_window_max_factor = 3;
   double converge_min_swing_a = 0.005;
   double converge_band_a = 0.005;
   void validate() const;          // throws std::invalid_argument naming the field
@@ -101,6 +112,7 @@ struct PairClass {
   // then the fitted constant, z_*_eq_h the last window's means.
   bool converging = false;
   double converge_gamma = 0, converge_gamma_err = 0;
+  double converge_span = 0;    // t_ad judged: the window, or the last four extrema's span when longer
   std::string reason;          // one line: what decided it
 };
 

@@ -247,6 +247,48 @@ TEST(PairTrajectory, ConstantUpToTheLatticeJitterIsStable) {
   }
 }
 
+TEST(PairTrajectory, TheConvergeWindowScalesWithTheDuctsTime) {
+  // One damped ring in units of h/U_max (period 130 h/U, e-folding 200 h/U,
+  // 800 h/U long, about 1.2h): chi = 0.4 (h = 2.5a, L = 35a) and chi = 0.2
+  // (Fig. 11: h = 5a, L = 70a, scatter distance 20a) must classify alike.
+  // Its last 200 h/U hold three extrema (at 650, 715 and 780 h/U): judged on
+  // the window alone it is partially stable; on its last four extrema, stable.
+  for (double h_over_a : {2.5, 5.0}) {
+    PairCriteria crit = criteria();
+    crit.h_over_a = h_over_a;
+    crit.box_length_a = 14 * h_over_a;
+    crit.scatter_distance_a = 4 * h_over_a;
+    const double hu = h_over_a;  // t_ad per h/U_max
+    // Fig. 9 and 11's settle rule, 1e-4 a per t_ad (over 80 h/U): the ring's
+    // final speed, 7e-4 a per t_ad, is above it.
+    crit.settle_speed_a = 1e-4, crit.settle_window = 80 * hu;
+    EXPECT_DOUBLE_EQ(crit.convergeWindow(), 200 * hu);
+    auto z = [&](double t) { return 0.35 + 0.02 * std::exp(-t / (200 * hu)); };
+    const auto s = pair([&](double t) { return damped(t, 1.2 * h_over_a, 0.8 * h_over_a, 200 * hu, 130 * hu); }, z,
+                        [&](double t) { return -z(t); }, 800 * hu, 2.0);
+    const auto r = classifyPair(s, crit, true);
+    EXPECT_EQ(r.type, PairType::Capture) << h_over_a;
+    EXPECT_EQ(r.stability, PairStability::Stable) << h_over_a << ": " << r.reason;
+    EXPECT_TRUE(r.converging);
+    EXPECT_NEAR(r.dx_eq_a, 1.2 * h_over_a, 0.01 * h_over_a);
+    EXPECT_NEAR(r.converge_gamma * hu, 1.0 / 200, 0.1 / 200);
+    // judged from the fourth-last extremum, near 585 h/U (decay shifts it by 2)
+    EXPECT_NEAR(r.converge_span / hu, 800 - 585, 5) << r.reason;
+    crit.converge_window_max_factor = 1;
+    const auto window_only = classifyPair(s, crit, true);
+    EXPECT_EQ(window_only.stability, PairStability::PartiallyStable) << window_only.reason;
+    // An undamped ring as slow: four extrema, but no decay.
+    crit.converge_window_max_factor = 3;
+    const auto ringing = pair([&](double t) { return 1.2 * h_over_a + 0.1 * h_over_a * std::cos(2 * kPi * t / (130 * hu)); },
+                              z, [&](double t) { return -z(t); }, 800 * hu, 2.0);
+    EXPECT_EQ(classifyPair(ringing, crit, true).stability, PairStability::PartiallyStable);
+  }
+  PairCriteria bad = criteria();
+  bad.converge_window_hu = 0;
+  const auto s = pair([](double) { return 3; }, [](double) { return 0.2; }, [](double) { return -0.2; }, 10);
+  EXPECT_THROW(classifyPair(s, bad, true), std::invalid_argument);
+}
+
 TEST(PairTrajectory, BoundedButNotConvergingStaysPartiallyStable) {
   const auto crit = criteria();
   auto z = [](double) { return 0.0; };
