@@ -125,7 +125,24 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
         << jsonNumber(e.z) << ", \"r\": " << jsonNumber(e.r) << ", \"type\": " << jsonString(name(e.type))
         << ", \"off_line\": " << jsonNumber(e.off_line) << ", \"on_symmetry_line\": " << jsonBool(on_line)
         << ", \"max_speed_seen\": " << jsonNumber(e.max_speed_seen);
-    o << "}, \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << "}";
+    // Where the slow drift leads (a failed run has no end state to judge).
+    AngularDriftOptions ao;
+    ao.line_tol = opt.line_tol;
+    const AngularDrift ad = t.t.size() >= 3 ? fitAngularDrift(t, ao) : AngularDrift{};
+    const bool mode_holds = ad.fitted && ad.r2 >= opt.min_r2 &&
+                            std::fabs(ad.A_first - ad.A) <= opt.mode_tolerance * std::fabs(ad.A) &&
+                            std::fabs(ad.A_second - ad.A) <= opt.mode_tolerance * std::fabs(ad.A);
+    const bool towards = r.failure.empty() && ad.heading != EquilibriumType::Other && (!ad.fitted || mode_holds);
+    out.towards_line += towards;
+    o << "},\n   \"angular_drift\": {\"fitted\": " << jsonBool(ad.fitted) << ", \"reason\": " << jsonString(ad.reason)
+      << ", \"heading\": " << jsonString(name(ad.heading)) << ", \"theta_end_deg\": " << jsonNumber(ad.theta_end * 45 / std::atan(1.0));
+    if (ad.fitted)
+      o << ", \"t_from\": " << jsonNumber(ad.t_from) << ", \"A_per_tad\": " << jsonNumber(ad.A) << ", \"A_err\": "
+        << jsonNumber(ad.A_err) << ", \"A_halves\": [" << jsonNumber(ad.A_first) << ", " << jsonNumber(ad.A_second)
+        << "], \"r2\": " << jsonNumber(ad.r2) << ", \"mode_holds\": " << jsonBool(mode_holds)
+        << ", \"t_to_line_tad\": " << jsonNumber(ad.t_to_line);
+    o << ", \"towards_line\": " << jsonBool(towards) << "}";
+    o << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << "}";
     std::ofstream dat(r.dir + "/trajectory.dat");
     dat << "# " << r.name << ": t/t_ad, y/w, z/w, r/w (capsule centroid from the duct axis)\n";
     for (std::size_t j = 0; j < t.t.size(); ++j)
@@ -211,7 +228,9 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
       out.table += "\n\n";
     }
   }
-  o << ",\n \"reached\": " << out.reached << ", \"on_symmetry_line\": " << out.on_line << ", \"failed\": " << out.failed
+  o << ",\n \"reached\": " << out.reached << ", \"on_symmetry_line\": " << out.on_line
+    << ", \"towards_line\": " << out.towards_line << ", \"mode_criteria\": {\"min_r2\": " << jsonNumber(opt.min_r2)
+    << ", \"mode_tolerance\": " << jsonNumber(opt.mode_tolerance) << "}, \"failed\": " << out.failed
     << ", \"runs_total\": " << runs.size() << "}\n";
   out.json = o.str();
   return out;

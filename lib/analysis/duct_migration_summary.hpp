@@ -25,12 +25,18 @@ EquilibriumCriterion runCriterion(const run::RunRecord& r);
 struct DuctMigrationOptions {
   double line_tol = 0.02;          // w: an equilibrium on a symmetry line lies within this (issue 13)
   std::string reference_run;       // speed-accuracy: errors against this run's equilibrium ("" = none)
+  // A run that has not reached a line counts as heading for one when its
+  // angular drift (fitAngularDrift) follows the leading symmetric mode over
+  // the tail: line fit R^2 >= min_r2 and the halves' A within mode_tolerance
+  // of the whole tail's (an off-line equilibrium slows the drift before it:
+  // A falls by 30 % or more in the test's example).
+  double min_r2 = 0.99, mode_tolerance = 0.1;
 };
 
 struct DuctMigrationSummary {
   std::string json;
   std::string table;  // reference run given: one gnuplot block per precision (fp64 first), a row per run (columns in its header)
-  int reached = 0, on_line = 0, failed = 0;
+  int reached = 0, on_line = 0, failed = 0, towards_line = 0;
 };
 
 // Writes <run dir>/trajectory.dat for every run; returns the summary.

@@ -1,8 +1,11 @@
 #include "analysis/migration.hpp"
 
+#include "analysis/fit.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace softpair::analysis {
 
@@ -69,6 +72,90 @@ Equilibrium findEquilibrium(const CrossSectionTrajectory& tr, const EquilibriumC
   e.type = classifyPosition(e.y, e.z, line_tol, &e.off_line);
   e.max_speed_seen = vmax;
   return e;
+}
+
+void AngularDriftOptions::validate() const {
+  if (!(tail_fraction > 0 && tail_fraction <= 1)) throw std::invalid_argument("angular drift: tail_fraction must be in (0, 1]");
+  if (!(radial_band > 0) || !std::isfinite(radial_band)) throw std::invalid_argument("angular drift: radial_band must be > 0");
+  if (!(min_r >= 0) || !std::isfinite(min_r)) throw std::invalid_argument("angular drift: min_r must be >= 0");
+  if (!(line_tol > 0) || !std::isfinite(line_tol)) throw std::invalid_argument("angular drift: line_tol must be > 0");
+}
+
+namespace {
+double angleFromFaceAxis(double y, double z) {
+  const double a = std::fabs(y), b = std::fabs(z);
+  return std::atan2(std::min(a, b), std::max(a, b));  // [0, pi/4]
+}
+}  // namespace
+
+AngularDrift fitAngularDrift(const CrossSectionTrajectory& tr, const AngularDriftOptions& o) {
+  o.validate();
+  const std::size_t n = tr.t.size();
+  if (tr.y.size() != n || tr.z.size() != n) throw std::invalid_argument("trajectory: t, y and z differ in length");
+  if (n < 3) throw std::invalid_argument("trajectory: fewer than 3 samples");
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(tr.t[i] > tr.t[i - 1])) throw std::invalid_argument("trajectory: time does not increase");
+  AngularDrift d;
+  d.r_end = std::hypot(tr.y.back(), tr.z.back());
+  d.theta_end = angleFromFaceAxis(tr.y.back(), tr.z.back());
+  const double quarter = std::atan(1.0);
+  if (d.r_end < o.min_r) {
+    d.heading = EquilibriumType::Centre;
+    d.reason = "near the centre (r < min_r): the angle is not followed";
+    return d;
+  }
+  double off = 0;
+  const EquilibriumType at = classifyPosition(tr.y.back(), tr.z.back(), o.line_tol, &off);
+  if (at != EquilibriumType::Other) {
+    d.heading = at;
+    d.reason = "on the line at the end";
+    return d;
+  }
+  d.t_from = tr.t.front() + (1 - o.tail_fraction) * (tr.t.back() - tr.t.front());
+  std::vector<double> t, u;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (tr.t[i] < d.t_from) continue;
+    const double r = std::hypot(tr.y[i], tr.z[i]);
+    if (std::fabs(r - d.r_end) > o.radial_band * d.r_end) {
+      d.reason = "the tail is not on the slow manifold: r changes by more than radial_band";
+      return d;
+    }
+    const double th = angleFromFaceAxis(tr.y[i], tr.z[i]);
+    if (th <= 0 || th >= quarter) {
+      d.reason = "the tail touches a line";
+      return d;
+    }
+    t.push_back(tr.t[i]);
+    u.push_back(std::log(std::tan(2 * th)));
+  }
+  if (t.size() < 6) {
+    d.reason = "fewer than 6 samples in the tail";
+    return d;
+  }
+  const LinearFit f = fitLinear(t, u);
+  double mean = 0, ss = 0;
+  for (double v : u) mean += v;
+  mean /= double(u.size());
+  for (double v : u) ss += (v - mean) * (v - mean);
+  d.r2 = ss > 0 ? 1 - f.sumsq / ss : 0;
+  d.A = f.slope / 4;
+  d.A_err = std::sqrt(f.cov11) / 4;
+  const std::size_t h = t.size() / 2;
+  d.A_first = fitLinear({t.begin(), t.begin() + long(h)}, {u.begin(), u.begin() + long(h)}).slope / 4;
+  d.A_second = fitLinear({t.begin() + long(h), t.end()}, {u.begin() + long(h), u.end()}).slope / 4;
+  d.fitted = true;
+  if (!(d.A != 0)) {
+    d.reason = "no drift";
+    return d;
+  }
+  // Within line_tol of the line: the diagonal at r sin(pi/4 - theta) < tol,
+  // the face axis at r sin theta < tol.
+  const double s = std::min(1.0, o.line_tol / d.r_end);
+  const double theta_line = d.A > 0 ? quarter - std::asin(s) : std::asin(s);
+  d.heading = d.A > 0 ? EquilibriumType::Diagonal : EquilibriumType::FaceAxis;
+  d.t_to_line = std::max(0.0, (std::log(std::tan(2 * theta_line)) - std::log(std::tan(2 * d.theta_end))) / (4 * d.A));
+  d.reason = std::string("drifting towards the ") + name(d.heading);
+  return d;
 }
 
 }  // namespace softpair::analysis

@@ -50,4 +50,46 @@ Equilibrium findEquilibrium(const CrossSectionTrajectory& tr, const EquilibriumC
 // and its distance to the nearest line of that type.
 EquilibriumType classifyPosition(double y, double z, double tol, double* off_line = nullptr);
 
+// The slow, circumferential part of the migration (the heteroclinic orbit,
+// Nakagawa et al. 2015), to say which symmetry line a capsule is heading for
+// when it has not reached one. With theta in [0, pi/4] the angle of (|y|, |z|)
+// from the nearer face axis, the square's reflections about the face axes
+// and the diagonals make the angular speed on a circle odd about both kinds
+// of line: dtheta/dt = sum_n b_n sin(4 n theta). Its leading mode,
+// dtheta/dt = A sin 4theta, integrates to ln tan 2theta = ln tan 2theta0 + 4 A t,
+// a straight line in t, fitted (gsl_fit_linear) over the tail: A > 0 heads
+// for the diagonal, A < 0 for the face axis. An equilibrium off the lines
+// would need the higher modes (the approach slows before a line): the fit's
+// A over the tail's first and second halves must then differ.
+struct AngularDriftOptions {
+  double tail_fraction = 0.5;  // the last half of the series (in time)
+  // The tail's r within this fraction of r at the end: on the slow manifold,
+  // which is no circle (Fig. 4a's two La = 10 starts: r = 0.41w at 28 deg,
+  // 0.43w at 38 deg), after the fast radial migration.
+  double radial_band = 0.1;
+  double min_r = 0.1;          // w: nearer the centre the angle means little
+  double line_tol = 0.02;      // w: "on a line" (findEquilibrium's tolerance)
+  void validate() const;       // throws std::invalid_argument naming the field
+};
+
+struct AngularDrift {
+  bool fitted = false;
+  std::string reason;                // why not fitted, or what it found
+  double r_end = 0, theta_end = 0;   // w, rad (theta from the nearer face axis)
+  double A = 0, A_err = 0;           // per t_ad, and its standard error
+  double A_first = 0, A_second = 0;  // the same over the tail's two halves
+  double r2 = 0;                     // of the line fit of ln tan 2theta
+  double t_from = 0;                 // t_ad: the tail's start
+  // The line the drift heads for, and the extra time (t_ad from the end)
+  // until within line_tol of it (0 when already there, or for the centre).
+  EquilibriumType heading = EquilibriumType::Other;
+  double t_to_line = 0;
+};
+
+// Throws std::invalid_argument on series of unequal length, fewer than 3
+// samples or time not increasing. Near the centre (r_end < min_r), or on a
+// line already, `heading` says so without a fit; a tail not on the slow
+// manifold (r still changing by more than radial_band) is not fitted.
+AngularDrift fitAngularDrift(const CrossSectionTrajectory& tr, const AngularDriftOptions& o = {});
+
 }  // namespace softpair::analysis

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 using namespace softpair::analysis;
@@ -77,6 +78,89 @@ TEST(Migration, ClassifiesCentreFaceAxisDiagonal) {
   EXPECT_NEAR(off, 0.01 / std::sqrt(2.0), 1e-15);
   EXPECT_EQ(classifyPosition(0.2, 0.35, 0.02, &off), EquilibriumType::Other);
   EXPECT_NEAR(off, 0.15 / std::sqrt(2.0), 1e-12);  // nearest line: the diagonal
+}
+
+// A capsule on the slow manifold at radius r, its angle theta from the
+// face axis following a given law theta(t), at a quadrant's signs (sy, sz).
+CrossSectionTrajectory onCircle(double r, std::function<double(double)> theta, double t_end, double dt = 2.0,
+                                double sy = 1, double sz = 1) {
+  CrossSectionTrajectory tr;
+  for (double t = 0; t <= t_end + 1e-9; t += dt) {
+    tr.t.push_back(t);
+    tr.y.push_back(sy * r * std::cos(theta(t)));
+    tr.z.push_back(sz * r * std::sin(theta(t)));
+  }
+  return tr;
+}
+// The leading symmetric mode, dtheta/dt = A sin 4theta, integrated exactly.
+double leadingMode(double t, double theta0, double A) { return 0.5 * std::atan(std::tan(2 * theta0) * std::exp(4 * A * t)); }
+
+TEST(Migration, AngularDriftFindsTheLineACapsuleHeadsFor) {
+  const double deg = std::atan(1.0) / 45;
+  // Towards the diagonal (Fig. 4a's La = 10: A = 9.4e-5 at 0.43w) from 20 deg
+  // over 3000 t_ad, in the quadrant (y < 0, z > 0) with y and z swapped
+  // (|y| < |z|): theta is measured from the nearer face axis either way.
+  {
+    const double A = 9.4e-5, r = 0.43;
+    auto tr = onCircle(r, [&](double t) { return leadingMode(t, 20 * deg, A); }, 3000, 2.0, -1, 1);
+    std::swap(tr.y, tr.z);
+    const AngularDrift d = fitAngularDrift(tr);
+    ASSERT_TRUE(d.fitted) << d.reason;
+    EXPECT_NEAR(d.A, A, 0.01 * A);
+    EXPECT_NEAR(d.A_first, A, 0.01 * A);
+    EXPECT_NEAR(d.A_second, A, 0.01 * A);
+    EXPECT_GT(d.r2, 0.9999);
+    EXPECT_EQ(d.heading, EquilibriumType::Diagonal);
+    // within 0.02w of the diagonal when theta = 45 deg - asin(0.02 / r)
+    const double th_line = 45 * deg - std::asin(0.02 / r);
+    const double t_line = (std::log(std::tan(2 * th_line)) - std::log(std::tan(40 * deg))) / (4 * A);
+    EXPECT_NEAR(3000 + d.t_to_line, t_line, 0.01 * t_line);
+    EXPECT_NEAR(d.t_from, 1500, 1e-9);
+  }
+  // Towards the face axis (Fig. 4b's La = 100: A = -2e-4 at 0.48w).
+  {
+    const double A = -2e-4;
+    const auto tr = onCircle(0.48, [&](double t) { return leadingMode(t, 30 * deg, A); }, 3000, 2.0, 1, -1);
+    const AngularDrift d = fitAngularDrift(tr);
+    ASSERT_TRUE(d.fitted) << d.reason;
+    EXPECT_NEAR(d.A, A, 0.01 * std::fabs(A));
+    EXPECT_EQ(d.heading, EquilibriumType::FaceAxis);
+    EXPECT_GT(d.t_to_line, 0);
+  }
+  // An equilibrium off the lines, at 30 deg (dtheta/dt = -k (theta - 30 deg)):
+  // the leading mode does not hold; its A falls from the tail's first half
+  // to its second, which is how a summary tells the two apart.
+  {
+    const auto tr = onCircle(0.4, [&](double t) { return (30 + 10 * std::exp(-t / 1000)) * deg; }, 3000);
+    const AngularDrift d = fitAngularDrift(tr);
+    ASSERT_TRUE(d.fitted);
+    EXPECT_LT(std::fabs(d.A_second), 0.7 * std::fabs(d.A_first));
+  }
+}
+
+TEST(Migration, AngularDriftNeedsTheSlowManifold) {
+  const double deg = std::atan(1.0) / 45;
+  // Near the centre: no angle followed.
+  auto d = fitAngularDrift(onCircle(0.05, [&](double) { return 20 * deg; }, 1000));
+  EXPECT_FALSE(d.fitted);
+  EXPECT_EQ(d.heading, EquilibriumType::Centre);
+  // On the face axis already.
+  d = fitAngularDrift(onCircle(0.4, [&](double t) { return 10 * deg * std::exp(-t / 100); }, 1000));
+  EXPECT_FALSE(d.fitted);
+  EXPECT_EQ(d.heading, EquilibriumType::FaceAxis);
+  // Still migrating radially over the tail (r from 0.2 to 0.4w).
+  CrossSectionTrajectory radial;
+  for (double t = 0; t <= 1000; t += 2) {
+    const double r = 0.4 - 0.2 * std::exp(-t / 500);
+    radial.t.push_back(t), radial.y.push_back(r * std::cos(20 * deg)), radial.z.push_back(r * std::sin(20 * deg));
+  }
+  d = fitAngularDrift(radial);
+  EXPECT_FALSE(d.fitted);
+  EXPECT_EQ(d.heading, EquilibriumType::Other);
+  AngularDriftOptions bad;
+  bad.tail_fraction = 0;
+  EXPECT_THROW(fitAngularDrift(radial, bad), std::invalid_argument);
+  EXPECT_THROW(fitAngularDrift({{0, 1}, {0.3, 0.3}, {0.1, 0.1}}), std::invalid_argument);
 }
 
 TEST(Migration, RefusesBadInput) {
