@@ -278,6 +278,17 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
   for (std::size_t i = 0; i < n; ++i)
     if (s.t[i] < s.t.back() - c.settle_window) before_max = std::max(before_max, std::fabs(dx[i]));
   if (r.tail_dx_slope > c.settle_speed_a && r.tail_dx_max_a > before_max) {
+    // Beyond the interaction range it can only come back through the
+    // interaction it has left: scattered, as a pair frozen apart there.
+    if (r.tail_dx_min_a >= range_a) {
+      r.decided = true;
+      r.t_decided = s.t.back();
+      r.type = scatter;
+      r.frozen_apart = true;
+      r.reason = fmt("separating beyond the interaction range at the end (%.3g a per t_ad, at %.4g a)", r.tail_dx_slope,
+                     r.tail_dx_max_a);
+      return r;
+    }
     r.reason = fmt("still separating at the end (%.3g a per t_ad, at %.4g a)", r.tail_dx_slope, r.tail_dx_max_a);
     return r;
   }

@@ -120,10 +120,11 @@ struct PairClass {
 // an undecided answer means "not yet": scatter is decided when the distance
 // reaches scatter_distance_a, a capture when it has settled. With at_end =
 // true (the run reached its maximum length) a pair still within reach is a
-// capture, partially stable unless settled or converging (a pair settled or bounded beyond
-// the interaction range is a scatter, frozen_apart); its type stays Undecided only
-// when the axial distance is still growing to a new maximum over the last
-// window (it may yet scatter), or the series is shorter than one window.
+// capture, partially stable unless settled or converging (a pair settled, bounded or
+// still separating beyond the interaction range is a scatter, frozen_apart); its type
+// stays Undecided only when the axial distance is still growing to a new maximum
+// over the last window within the interaction range (it may yet scatter), or the
+// series is shorter than one window.
 // Throws std::invalid_argument on series of unequal length, fewer than 2
 // samples, time not increasing, or a start that is not leading first.
 PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end);

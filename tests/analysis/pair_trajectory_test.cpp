@@ -306,12 +306,22 @@ TEST(PairTrajectory, BoundedButNotConvergingStaysPartiallyStable) {
 }
 
 TEST(PairTrajectory, UndecidedWhileStillSeparatingOrTooShort) {
-  // Slowly separating (0.004 a per t_ad, 7a at t = 1000): it may scatter yet.
-  const auto s = pair([](double t) { return 3 + 0.004 * t; }, [](double) { return 0.2; }, [](double) { return 0.3; }, 1000);
+  // Slowly separating within the interaction range (2h = 5a; 0.0015 a per
+  // t_ad, 4.5a at t = 1000): it may scatter yet.
+  const auto s = pair([](double t) { return 3 + 0.0015 * t; }, [](double) { return 0.2; }, [](double) { return 0.3; }, 1000);
   const auto r = classifyPair(s, criteria(), true);
   EXPECT_EQ(r.type, PairType::Undecided);
   EXPECT_FALSE(r.decided);
-  EXPECT_NEAR(r.tail_dx_slope, 0.004, 1e-6);
+  EXPECT_NEAR(r.tail_dx_slope, 0.0015, 1e-6);
+  // The same beyond the range over the whole last window (0.004 a per t_ad,
+  // 6.6-7a; the La = 100 same-side map starts at 9.6-9.96a): scattered, as a
+  // pair frozen apart there.
+  const auto far = pair([](double t) { return 3 + 0.004 * t; }, [](double) { return 0.2; }, [](double) { return 0.3; }, 1000);
+  const auto f = classifyPair(far, criteria(), true);
+  EXPECT_EQ(f.type, PairType::Scatter) << f.reason;
+  EXPECT_TRUE(f.decided);
+  EXPECT_TRUE(f.frozen_apart);
+  EXPECT_FALSE(classifyPair(far, criteria(), false).decided);  // a running simulation goes on
   // Shorter than one settle window: nothing to say, even at the end.
   const auto shorty = pair([](double t) { return 3 + 0.4 * std::sin(t); }, [](double) { return 0.2; }, [](double) { return -0.2; }, 50);
   EXPECT_EQ(classifyPair(shorty, criteria(), true).type, PairType::Undecided);
