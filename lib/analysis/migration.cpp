@@ -36,13 +36,21 @@ EquilibriumType classifyPosition(double y, double z, double tol, double* off_lin
   return t;
 }
 
-Equilibrium findEquilibrium(const CrossSectionTrajectory& tr, const EquilibriumCriterion& c, double line_tol) {
-  c.validate();
+namespace {
+// The samples of a trajectory the analysis can use; throws otherwise.
+std::size_t checkedLength(const CrossSectionTrajectory& tr) {
   const std::size_t n = tr.t.size();
   if (tr.y.size() != n || tr.z.size() != n) throw std::invalid_argument("trajectory: t, y and z differ in length");
   if (n < 3) throw std::invalid_argument("trajectory: fewer than 3 samples");
   for (std::size_t i = 1; i < n; ++i)
     if (!(tr.t[i] > tr.t[i - 1])) throw std::invalid_argument("trajectory: time does not increase");
+  return n;
+}
+}  // namespace
+
+Equilibrium findEquilibrium(const CrossSectionTrajectory& tr, const EquilibriumCriterion& c, double line_tol) {
+  c.validate();
+  const std::size_t n = checkedLength(tr);
   // speed[i]: between samples i and i + 1
   std::vector<double> speed(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i)
@@ -90,11 +98,7 @@ double angleFromFaceAxis(double y, double z) {
 
 AngularDrift fitAngularDrift(const CrossSectionTrajectory& tr, const AngularDriftOptions& o) {
   o.validate();
-  const std::size_t n = tr.t.size();
-  if (tr.y.size() != n || tr.z.size() != n) throw std::invalid_argument("trajectory: t, y and z differ in length");
-  if (n < 3) throw std::invalid_argument("trajectory: fewer than 3 samples");
-  for (std::size_t i = 1; i < n; ++i)
-    if (!(tr.t[i] > tr.t[i - 1])) throw std::invalid_argument("trajectory: time does not increase");
+  const std::size_t n = checkedLength(tr);
   AngularDrift d;
   d.r_end = std::hypot(tr.y.back(), tr.z.back());
   d.theta_end = angleFromFaceAxis(tr.y.back(), tr.z.back());
