@@ -108,8 +108,7 @@ AngularDrift fitAngularDrift(const CrossSectionTrajectory& tr, const AngularDrif
     d.reason = "near the centre (r < min_r): the angle is not followed";
     return d;
   }
-  double off = 0;
-  const EquilibriumType at = classifyPosition(tr.y.back(), tr.z.back(), o.line_tol, &off);
+  const EquilibriumType at = classifyPosition(tr.y.back(), tr.z.back(), o.line_tol);
   if (at != EquilibriumType::Other) {
     d.heading = at;
     d.reason = "on the line at the end";

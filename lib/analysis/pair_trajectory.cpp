@@ -77,9 +77,13 @@ bool passed_any(const PairSeries& s, double offset, const PairCriteria& c) {
 // (PairCriteria::convergeWindow). Fills r and returns true when it is.
 bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const PairCriteria& c, PairClass& r) {
   const double t_from = s.t.back() - c.convergeWindow();
-  Curve tail;
-  for (std::size_t i = 0; i < s.t.size(); ++i)
-    if (s.t[i] >= t_from) tail.x.push_back(s.t[i]), tail.y.push_back(std::fabs(dx[i]));
+  const auto absDxSince = [&](double t0) {  // |dx| from t0 on
+    Curve c;
+    for (std::size_t i = 0; i < s.t.size(); ++i)
+      if (s.t[i] >= t0) c.x.push_back(s.t[i]), c.y.push_back(std::fabs(dx[i]));
+    return c;
+  };
+  const Curve tail = absDxSince(t_from);
   if (tail.x.size() < 3) return false;
   // Stable at dx_eq (|dx| signed as at the end), z the last settle window's means.
   const auto accept = [&](double dx_eq_abs) {
@@ -119,10 +123,7 @@ bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const P
   // extrema, the fewest that leave the fit a degree of freedom.
   double window = c.convergeWindow();
   if (extrema.size() < 4) {
-    Curve longer;
-    for (std::size_t i = 0; i < s.t.size(); ++i)
-      if (s.t[i] >= s.t.back() - c.converge_window_max_factor * window)
-        longer.x.push_back(s.t[i]), longer.y.push_back(std::fabs(dx[i]));
+    const Curve longer = absDxSince(s.t.back() - c.converge_window_max_factor * window);
     if (longer.x.size() < 3) return false;
     extrema = findExtrema(longer, c.converge_min_swing_a);
     if (extrema.size() < 4) return false;
@@ -277,28 +278,24 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
   double before_max = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (s.t[i] < s.t.back() - c.settle_window) before_max = std::max(before_max, std::fabs(dx[i]));
-  if (r.tail_dx_slope > c.settle_speed_a && r.tail_dx_max_a > before_max) {
-    // Beyond the interaction range it can only come back through the
-    // interaction it has left: scattered, as a pair frozen apart there.
-    if (r.tail_dx_min_a >= range_a) {
-      r.decided = true;
-      r.t_decided = s.t.back();
-      r.type = scatter;
-      r.frozen_apart = true;
-      r.reason = fmt("separating beyond the interaction range at the end (%.3g a per t_ad, at %.4g a)", r.tail_dx_slope,
-                     r.tail_dx_max_a);
-      return r;
-    }
+  const bool separating = r.tail_dx_slope > c.settle_speed_a && r.tail_dx_max_a > before_max;
+  // Beyond the interaction range a separating pair can only come back
+  // through the interaction it has left: scattered, as one frozen apart there.
+  const bool beyond = r.tail_dx_min_a >= range_a;
+  if (separating && !beyond) {
     r.reason = fmt("still separating at the end (%.3g a per t_ad, at %.4g a)", r.tail_dx_slope, r.tail_dx_max_a);
     return r;
   }
   r.decided = true;
   r.t_decided = s.t.back();
-  if (r.tail_dx_min_a >= range_a) {
+  if (beyond) {
     r.type = scatter;
     r.frozen_apart = true;
-    r.reason = fmt("bounded beyond the interaction range at the end: |dx| in [%.4g, %.4g] a over the last window",
-                   r.tail_dx_min_a, r.tail_dx_max_a);
+    r.reason = separating ? fmt("separating beyond the interaction range at the end (%.3g a per t_ad, at %.4g a)",
+                                r.tail_dx_slope, r.tail_dx_max_a)
+                          : fmt("bounded beyond the interaction range at the end: |dx| in [%.4g, %.4g] a over the "
+                                "last window",
+                                r.tail_dx_min_a, r.tail_dx_max_a);
     return r;
   }
   r.type = capture;
