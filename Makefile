@@ -85,6 +85,10 @@ fig7-convergence: build
 fig4-stability: build
 	$(BUILD)/softpair sweep reproductions/fig04/stability.toml -j $(JOBS)
 
+# Speed against accuracy of the Fig. 4 scene (reproductions/fig04/README.md): 8 runs, one core each.
+fig4-speed: build
+	$(BUILD)/softpair sweep reproductions/fig04/speed.toml -j $(JOBS)
+
 # The single capsule's critical La from growth rates at the centreline (reproductions/fig12/critical_la.toml).
 fig12-critical: build
 	$(BUILD)/softpair sweep reproductions/fig12/critical_la.toml $(SWEEP_ARGS)

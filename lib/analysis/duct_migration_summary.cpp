@@ -87,6 +87,7 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
     bool reached;
     double y, z, r;
     std::string type;
+    RadialApproach radial;  // fitted only for a start on a diagonal or a face axis
   };
   std::vector<Row> rows;
   std::vector<CrossSectionTrajectory> tracks;
@@ -106,8 +107,11 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
     out.on_line += on_line;
     out.failed += !r.failure.empty();
     const auto& cap = r.scene.capsules.at(0);
+    RadialApproachOptions rao;
+    rao.line_tol = opt.line_tol;
+    const RadialApproach ra = t.t.size() >= 3 ? fitRadialApproach(t, rao) : RadialApproach{};
     rows.push_back({r.name, lattice::name(r.scene.fluid.precision), r.scene.reynolds, cap.softness, t.y.front(),
-                    t.z.front(), r.scene.a, r.wall_seconds, e.reached, e.y, e.z, e.r, name(e.type)});
+                    t.z.front(), r.scene.a, r.wall_seconds, e.reached, e.y, e.z, e.r, name(e.type), ra});
     double type_off = 0;
     const EquilibriumType end_type = classifyPosition(t.y.back(), t.z.back(), opt.line_tol, &type_off);
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", \"Re_c\": " << jsonNumber(r.scene.reynolds)
@@ -142,6 +146,17 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
         << "], \"r2\": " << jsonNumber(ad.r2) << ", \"mode_holds\": " << jsonBool(mode_holds)
         << ", \"t_to_line_tad\": " << jsonNumber(ad.t_to_line);
     o << ", \"towards_line\": " << jsonBool(towards) << "}";
+    if (ra.line != EquilibriumType::Other) {
+      // Released on a line: the radial approach fitted (r_eq without waiting).
+      o << ",\n   \"radial_approach\": {\"line\": " << jsonString(name(ra.line)) << ", \"fitted\": " << jsonBool(ra.fitted)
+        << ", \"decided\": " << jsonBool(ra.decided) << ", \"reason\": " << jsonString(ra.reason);
+      if (ra.fitted)
+        o << ", \"r_eq\": " << jsonNumber(ra.r_eq) << ", \"r_eq_err\": " << jsonNumber(ra.r_eq_err)
+          << ", \"B\": " << jsonNumber(ra.B) << ", \"T_tad\": " << jsonNumber(ra.T) << ", \"T_err\": " << jsonNumber(ra.T_err)
+          << ", \"rms_w\": " << jsonNumber(ra.rms) << ", \"t_from\": " << jsonNumber(ra.t_from) << ", \"t_to\": "
+          << jsonNumber(ra.t_to) << ", \"relaxations\": " << jsonNumber(ra.relaxations) << ", \"points\": " << ra.points;
+      o << "}";
+    }
     o << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << "}";
     std::ofstream dat(r.dir + "/trajectory.dat");
     dat << "# " << r.name << ": t/t_ad, y/w, z/w, r/w (capsule centroid from the duct axis)\n";
@@ -180,7 +195,9 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
   o << "]";
   if (!opt.reference_run.empty()) {
     // Against the reference run (the finest, or the finest stable cell of a
-    // map): the distance between the equilibria where both reached one, else
+    // map): the distance between the fitted radial equilibria where both were
+    // released on the same line and decided one (on one line the distance is
+    // |r - r_ref|), else between the equilibria where both reached one, else
     // between the positions at the last time both series cover.
     const auto ref = std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.name == opt.reference_run; });
     if (ref == rows.end()) throw std::invalid_argument("duct-migration: reference run " + opt.reference_run + " not given");
@@ -191,9 +208,14 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = rows[i];
       const auto& t = tracks[i];
-      double err = NAN, err_r = NAN, when = NAN;
+      double err = NAN, err_r = NAN, when = NAN, sigma = NAN;
       std::string compared = "equilibrium";
-      if (r.reached && ref->reached) {
+      if (r.radial.decided && ref->radial.decided && r.radial.line == ref->radial.line) {
+        err_r = r.radial.r_eq - ref->radial.r_eq;
+        err = std::fabs(err_r);
+        sigma = std::hypot(r.radial.r_eq_err, ref->radial.r_eq_err);
+        compared = "fitted radial equilibrium";
+      } else if (r.reached && ref->reached) {
         err = std::hypot(r.y - ref->y, r.z - ref->z);
         err_r = r.r - ref->r;
       } else {
@@ -210,20 +232,22 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
       o << (first ? "\n  " : ",\n  ") << "{\"name\": " << jsonString(r.name) << ", \"a\": " << jsonNumber(r.a)
         << ", \"precision\": " << jsonString(r.precision) << ", \"wall_seconds\": " << jsonNumber(r.wall)
         << ", \"compared\": " << jsonString(compared) << ", \"at_time\": " << jsonNumber(when)
-        << ", \"error_w\": " << jsonNumber(err) << ", \"r_error_w\": " << jsonNumber(err_r) << "}";
+        << ", \"error_w\": " << jsonNumber(err) << ", \"r_error_w\": " << jsonNumber(err_r)
+        << ", \"fit_error_w\": " << jsonNumber(sigma) << "}";
       first = false;
       const auto& rec = runs[i];
       table[r.precision][{r.a, r.name}] =
           jsonNumber(r.a) + " " + jsonNumber(r.wall) + " " + jsonNumber(err) + " " + jsonNumber(std::fabs(err_r)) + " " +
           jsonNumber(rec.derived.mach) + " " + jsonNumber(rec.scene.fluid.tau) + " " +
           (rec.scene.fluid.collision == lattice::CollisionKind::TRT ? "1" : "0") + " " + (rec.failure.empty() ? "1" : "0") +
-          " " + jsonNumber(t.t.back()) + " " + r.name + "\n";
+          " " + jsonNumber(t.t.back()) + " " + (std::isfinite(sigma) ? jsonNumber(sigma) : std::string("NaN")) + " " + r.name + "\n";
     }
     o << "]";
     for (const char* p : {"fp64", "fp32"}) {
       out.table += std::string("# ") + p +
                    ": a, wall s, distance to the reference (equilibrium) / w, |r - r_ref| / w, Ma, tau, "
-                   "collision (0 BGK, 1 TRT), stable (1) or stopped by a guard (0), t_end / t_ad, name\n";
+                   "collision (0 BGK, 1 TRT), stable (1) or stopped by a guard (0), t_end / t_ad, "
+                   "standard error of the fitted radial equilibria's difference / w (NaN: no fit), name\n";
       for (const auto& [key, row] : table[p]) out.table += row;
       out.table += "\n\n";
     }

@@ -2,6 +2,8 @@
 
 #include "analysis/fit.hpp"
 
+#include <gsl/gsl_multifit_nlinear.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -159,6 +161,113 @@ AngularDrift fitAngularDrift(const CrossSectionTrajectory& tr, const AngularDrif
   d.t_to_line = std::max(0.0, (std::log(std::tan(2 * theta_line)) - std::log(std::tan(2 * d.theta_end))) / (4 * d.A));
   d.reason = std::string("drifting towards the ") + name(d.heading);
   return d;
+}
+
+void RadialApproachOptions::validate() const {
+  if (!(t_from >= 0) || !std::isfinite(t_from)) throw std::invalid_argument("radial approach t_from must be >= 0 advection times");
+  if (!(line_tol > 0) || !std::isfinite(line_tol)) throw std::invalid_argument("radial approach line_tol must be > 0");
+  if (!(min_relaxations > 0) || !std::isfinite(min_relaxations))
+    throw std::invalid_argument("radial approach min_relaxations must be > 0");
+}
+
+namespace {
+struct ApproachData {
+  const std::vector<double>* tau;  // t - t0
+  const std::vector<double>* r;
+};
+// residual_i = r_eq + B exp(-k tau_i) - r_i; parameters (r_eq, B, k = 1 / T)
+int approachF(const gsl_vector* p, void* data, gsl_vector* f) {
+  const auto* d = static_cast<const ApproachData*>(data);
+  const double req = gsl_vector_get(p, 0), B = gsl_vector_get(p, 1), k = gsl_vector_get(p, 2);
+  for (std::size_t i = 0; i < d->tau->size(); ++i)
+    gsl_vector_set(f, i, req + B * std::exp(-k * (*d->tau)[i]) - (*d->r)[i]);
+  return GSL_SUCCESS;
+}
+int approachDf(const gsl_vector* p, void* data, gsl_matrix* J) {
+  const auto* d = static_cast<const ApproachData*>(data);
+  const double B = gsl_vector_get(p, 1), k = gsl_vector_get(p, 2);
+  for (std::size_t i = 0; i < d->tau->size(); ++i) {
+    const double x = (*d->tau)[i], e = std::exp(-k * x);
+    gsl_matrix_set(J, i, 0, 1.0);
+    gsl_matrix_set(J, i, 1, e);
+    gsl_matrix_set(J, i, 2, -x * B * e);
+  }
+  return GSL_SUCCESS;
+}
+}  // namespace
+
+RadialApproach fitRadialApproach(const CrossSectionTrajectory& tr, const RadialApproachOptions& o) {
+  o.validate();
+  const std::size_t n = checkedLength(tr);
+  RadialApproach a;
+  a.line = classifyPosition(tr.y.front(), tr.z.front(), o.line_tol);
+  if (a.line != EquilibriumType::Diagonal && a.line != EquilibriumType::FaceAxis) {
+    a.reason = "the start is on no diagonal or face axis";
+    return a;
+  }
+  std::vector<double> tau, r;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (tr.t[i] < o.t_from) continue;
+    if (classifyPosition(tr.y[i], tr.z[i], o.line_tol) != a.line) {
+      a.reason = std::string("the capsule leaves the ") + name(a.line) + " at t = " + std::to_string(tr.t[i]);
+      return a;
+    }
+    if (tau.empty()) a.t_from = tr.t[i];
+    tau.push_back(tr.t[i] - a.t_from);
+    r.push_back(std::hypot(tr.y[i], tr.z[i]));
+  }
+  a.points = int(r.size());
+  if (r.size() < 9) {
+    a.reason = "fewer than 9 samples after t_from";
+    return a;
+  }
+  a.t_to = a.t_from + tau.back();
+  // The sample nearest a time in the span.
+  const auto at = [&](double x) {
+    const std::size_t j = std::size_t(std::lower_bound(tau.begin(), tau.end(), x) - tau.begin());
+    return std::min(j, tau.size() - 1);
+  };
+  // One exponential steps the same way by less and less: check it on thirds.
+  const std::size_t q1 = at(tau.back() / 3), q2 = at(2 * tau.back() / 3);
+  const double d1 = r[q1] - r[0], d2 = r[q2] - r[q1], d3 = r.back() - r[q2];
+  if (!(d1 * d2 > 0 && d2 * d3 > 0 && std::fabs(d2) < std::fabs(d1) && std::fabs(d3) < std::fabs(d2))) {
+    a.reason = "r does not approach monotonically (the thirds of the span do not step the same way by less)";
+    return a;
+  }
+  // Start: k from the halves' steps, r_eq the geometric series' limit.
+  const std::size_t h = at(tau.back() / 2);
+  const double s1 = r[h] - r[0], s2 = r.back() - r[h], rho = s2 / s1;
+  double k0 = 1.0 / tau.back(), req0 = r.back();
+  if (rho > 0 && rho < 1) {
+    k0 = -std::log(rho) / tau[h];
+    req0 = r.back() + s2 * rho / (1 - rho);
+  }
+  ApproachData data{&tau, &r};
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = approachF;
+  fdf.df = approachDf;
+  fdf.fvv = nullptr;
+  fdf.n = tau.size();
+  fdf.p = 3;
+  fdf.params = &data;
+  const NonlinearFit nl = fitNonlinear(fdf, {req0, r[0] - req0, k0}, 400, 1e-12, 1e-12, 1e-14);
+  const double k = nl.x[2];
+  if (nl.status != GSL_SUCCESS || !(k > 0) || !std::isfinite(nl.x[0])) {
+    a.reason = "the fit did not converge to a decaying approach (GSL status " + std::to_string(nl.status) + ")";
+    return a;
+  }
+  a.fitted = true;
+  a.r_eq = nl.x[0];
+  a.r_eq_err = nl.err[0];
+  a.B = nl.x[1];
+  a.T = 1 / k;
+  a.T_err = nl.err[2] / (k * k);
+  a.rms = std::sqrt(nl.chisq / double(tau.size()));
+  a.relaxations = tau.back() / a.T;
+  a.decided = a.relaxations >= o.min_relaxations;
+  a.reason = std::string("approaching r_eq on the ") + name(a.line) + (a.B > 0 ? " from outside" : " from inside") +
+             (a.decided ? "" : ", over less than min_relaxations relaxation times");
+  return a;
 }
 
 }  // namespace softpair::analysis

@@ -92,4 +92,39 @@ struct AngularDrift {
 // manifold (r still changing by more than radial_band) is not fitted.
 AngularDrift fitAngularDrift(const CrossSectionTrajectory& tr, const AngularDriftOptions& o = {});
 
+// The radial part of the migration on a symmetry line (a capsule released on
+// a diagonal or a face axis stays on it, so its migration is one-dimensional):
+// near a stable radial equilibrium the linearised approach is one exponential,
+// r(t) = r_eq + B exp(-(t - t0) / T), fitted by GSL nonlinear least squares
+// over t >= t_from. It gives r_eq with a standard error from about one or two
+// relaxation times T, long before a speed criterion could call the approach
+// over (the rung's brackets, validation/duct_migration/README.md: T is
+// hundreds of t_ad at Re_c = 10).
+struct RadialApproachOptions {
+  double t_from = 20;            // t_ad: after the release transient (the capsule's deformation)
+  double line_tol = 0.02;        // w: every sample used must lie on the start's line within this
+  double min_relaxations = 1.0;  // the fit's span (t_end - t_from) / T at least this for a decided r_eq
+  void validate() const;         // throws std::invalid_argument naming the field
+};
+
+struct RadialApproach {
+  bool fitted = false;    // the fit converged to a decaying approach (T > 0)
+  bool decided = false;   // fitted over at least min_relaxations relaxation times
+  std::string reason;     // why not fitted, or what it found
+  EquilibriumType line = EquilibriumType::Other;  // the line the capsule moves on
+  double r_eq = 0, r_eq_err = 0;  // w
+  double B = 0;                   // w: r - r_eq at t_from (> 0: approached from outside)
+  double T = 0, T_err = 0;        // t_ad: relaxation time
+  double rms = 0;                 // w: residual RMS
+  double t_from = 0, t_to = 0;    // t_ad: the fitted span
+  double relaxations = 0;         // (t_to - t_from) / T
+  int points = 0;
+};
+
+// Throws std::invalid_argument on series of unequal length, fewer than 3
+// samples or time not increasing. Not fitted (with the reason) when a sample
+// after t_from leaves the line, r does not approach monotonically (the three
+// thirds of the span must step the same way, each by less), or the fit fails.
+RadialApproach fitRadialApproach(const CrossSectionTrajectory& tr, const RadialApproachOptions& o = {});
+
 }  // namespace softpair::analysis

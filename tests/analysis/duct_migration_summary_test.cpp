@@ -133,6 +133,39 @@ TEST(DuctMigrationSummary, ErrorsAgainstAReferenceRun) {
   EXPECT_THROW(analysis::summariseDuctMigration(runs, opt), std::invalid_argument);
 }
 
+TEST(DuctMigrationSummary, ErrorsBetweenRunsReleasedOnALineUseTheFittedRadialEquilibrium) {
+  // The Fig. 4 speed-accuracy runs: released on the diagonal at r0 = 0.59w,
+  // relaxing to r_eq = 0.58w (fine) and 0.56w (coarse) with T = 300 t_ad over
+  // 600 t_ad. The stop rule calls both settled while still 0.004w or so from
+  // r_eq; the fit gives the 0.02w between them exactly.
+  TempDir tmp;
+  const double s2 = std::sqrt(0.5);
+  std::vector<run::RunRecord> runs;
+  runs.push_back(relaxingRun(tmp.p, "fine", 100, 0.59 * s2, 0.59 * s2, 0.58 * s2, 0.58 * s2, 300, 600, 9));
+  runs.push_back(relaxingRun(tmp.p, "coarse", 100, 0.59 * s2, 0.59 * s2, 0.56 * s2, 0.56 * s2, 300, 600, 6));
+  analysis::DuctMigrationOptions opt;
+  opt.reference_run = "fine";
+  const auto s = analysis::summariseDuctMigration(runs, opt);
+  const auto coarse = s.json.find("\"name\": \"coarse\"", s.json.find("errors_vs_reference"));
+  EXPECT_NE(s.json.find("\"compared\": \"fitted radial equilibrium\"", coarse), std::string::npos);
+  EXPECT_NEAR(number(s.json, "error_w", coarse), 0.02, 1e-7);
+  EXPECT_NEAR(number(s.json, "r_error_w", coarse), -0.02, 1e-7);
+  // Per run: the fit's r_eq and T.
+  const auto runCoarse = s.json.find("\"name\": \"coarse\"");
+  const auto radial = s.json.find("\"radial_approach\"", runCoarse);
+  ASSERT_NE(radial, std::string::npos);
+  EXPECT_NEAR(number(s.json, "r_eq", radial), 0.56, 1e-7);
+  EXPECT_NEAR(number(s.json, "T_tad", radial), 300, 1e-3);
+  EXPECT_NE(s.json.find("\"decided\": true", radial), std::string::npos);
+  // A start off the lines carries no radial fit.
+  runs.push_back(relaxingRun(tmp.p, "off", 100, 0.4, 0.2, 0.3, 0.3, 100, 2000, 6));
+  const auto s3 = analysis::summariseDuctMigration(runs, opt);
+  // (the last run of the list: nothing after its name is a radial fit)
+  EXPECT_EQ(s3.json.find("\"radial_approach\"", s3.json.find("\"name\": \"off\"")), std::string::npos);
+  // The table's fit-error column: finite for the fitted pair, NaN otherwise.
+  EXPECT_NE(s3.table.find(" NaN off"), std::string::npos);
+}
+
 TEST(DuctMigrationSummary, RefusesRunsItCannotRead) {
   TempDir tmp;
   auto r = relaxingRun(tmp.p, "shear", 10, 0.4, 0.2, 0.3, 0.3, 100, 2000);

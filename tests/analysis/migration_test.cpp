@@ -163,6 +163,78 @@ TEST(Migration, AngularDriftNeedsTheSlowManifold) {
   EXPECT_THROW(fitAngularDrift({{0, 1}, {0.3, 0.3}, {0.1, 0.1}}), std::invalid_argument);
 }
 
+// A capsule on a line at angle phi from the y axis (pi/4: the diagonal, 0: the
+// face axis z = 0) whose radius relaxes r_eq + B exp(-t / T), with a lattice-
+// like jitter of amplitude `jitter` (deterministic, period 7.3 t_ad).
+CrossSectionTrajectory onLine(double phi, double r_eq, double B, double T, double dt, double t_end, double jitter) {
+  CrossSectionTrajectory tr;
+  for (double t = 0; t <= t_end + 1e-9; t += dt) {
+    const double r = r_eq + B * std::exp(-t / T) + jitter * std::sin(2 * M_PI * t / 7.3);
+    tr.t.push_back(t);
+    tr.y.push_back(r * std::cos(phi));
+    tr.z.push_back(r * std::sin(phi));
+  }
+  return tr;
+}
+
+TEST(Migration, RadialApproachRecoversTheEquilibriumFromTwoRelaxationTimes) {
+  // The Fig. 4 speed-accuracy runs: released on the diagonal 0.005-0.02w from
+  // r_eq, T of a few hundred t_ad, 600 t_ad, output every 2 t_ad; the fit
+  // starts after the release transient (t_from = 20 t_ad).
+  for (double B : {0.02, -0.015, 0.005}) {
+    const auto tr = onLine(M_PI / 4, 0.58, B, 350, 2.0, 600, 0);
+    const RadialApproach a = fitRadialApproach(tr);
+    ASSERT_TRUE(a.fitted) << a.reason;
+    EXPECT_TRUE(a.decided);
+    EXPECT_EQ(a.line, EquilibriumType::Diagonal);
+    EXPECT_NEAR(a.r_eq, 0.58, 1e-9);
+    EXPECT_NEAR(a.T, 350, 350 * 1e-6);
+    // B is r - r_eq at t_from
+    EXPECT_NEAR(a.B, B * std::exp(-20.0 / 350), 1e-9);
+    EXPECT_NEAR(a.relaxations, 580.0 / 350, 1e-9);
+  }
+  // With jitter of 2e-5 w (the centroid's lattice ripple) r_eq stays within
+  // 1 % of the offset and the quoted error is of the size of the miss.
+  const auto tr = onLine(0.0, 0.45, 0.01, 300, 2.0, 600, 2e-5);
+  const RadialApproach a = fitRadialApproach(tr);
+  ASSERT_TRUE(a.fitted) << a.reason;
+  EXPECT_EQ(a.line, EquilibriumType::FaceAxis);
+  EXPECT_NEAR(a.r_eq, 0.45, 1e-4);
+  EXPECT_NEAR(a.T, 300, 3.0);
+  EXPECT_GT(a.r_eq_err, 0);
+  EXPECT_LT(std::fabs(a.r_eq - 0.45), 10 * a.r_eq_err + 1e-7);
+  EXPECT_NEAR(a.rms, 2e-5 / std::sqrt(2.0), 3e-6);
+}
+
+TEST(Migration, RadialApproachIsUndecidedOrRefusedWhereItCannotHold) {
+  // Fitted over half a relaxation time: fitted but not decided.
+  const RadialApproach shortRun = fitRadialApproach(onLine(M_PI / 4, 0.58, 0.02, 1200, 2.0, 600, 0));
+  ASSERT_TRUE(shortRun.fitted) << shortRun.reason;
+  EXPECT_FALSE(shortRun.decided);
+  EXPECT_NEAR(shortRun.r_eq, 0.58, 1e-6);
+  // A start off every line (Fig. 4's (0.4, 0.2)w): no radial fit.
+  CrossSectionTrajectory off = onLine(0.4636, 0.447, 0.01, 300, 2.0, 600, 0);
+  EXPECT_FALSE(fitRadialApproach(off).fitted);
+  // A capsule that leaves the diagonal.
+  CrossSectionTrajectory leaves = onLine(M_PI / 4, 0.58, 0.02, 300, 2.0, 600, 0);
+  for (std::size_t i = 0; i < leaves.t.size(); ++i) leaves.z[i] -= 1e-4 * leaves.t[i];
+  const RadialApproach l = fitRadialApproach(leaves);
+  EXPECT_FALSE(l.fitted);
+  EXPECT_NE(l.reason.find("leaves"), std::string::npos) << l.reason;
+  // An oscillating radius is no exponential approach.
+  CrossSectionTrajectory ring = onLine(M_PI / 4, 0.58, 0, 300, 2.0, 600, 0);
+  for (std::size_t i = 0; i < ring.t.size(); ++i) {
+    const double dr = 0.01 * std::cos(2 * M_PI * ring.t[i] / 250);
+    ring.y[i] += dr * std::cos(M_PI / 4), ring.z[i] += dr * std::sin(M_PI / 4);
+  }
+  const RadialApproach o = fitRadialApproach(ring);
+  EXPECT_FALSE(o.fitted);
+  EXPECT_NE(o.reason.find("monoton"), std::string::npos) << o.reason;
+  RadialApproachOptions bad;
+  bad.min_relaxations = 0;
+  EXPECT_THROW(fitRadialApproach(ring, bad), std::invalid_argument);
+}
+
 TEST(Migration, RefusesBadInput) {
   CrossSectionTrajectory tr{{0, 1}, {0, 0}, {0, 0}};
   EXPECT_THROW(findEquilibrium(tr, {}), std::invalid_argument);  // 2 samples
