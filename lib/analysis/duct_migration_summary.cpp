@@ -152,6 +152,7 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
         << ", \"decided\": " << jsonBool(ra.decided) << ", \"reason\": " << jsonString(ra.reason);
       if (ra.fitted)
         o << ", \"r_eq\": " << jsonNumber(ra.r_eq) << ", \"r_eq_err\": " << jsonNumber(ra.r_eq_err)
+          << ", \"r_eq_shift_late_refit\": " << jsonNumber(ra.r_eq_shift)
           << ", \"B\": " << jsonNumber(ra.B) << ", \"T_tad\": " << jsonNumber(ra.T) << ", \"T_err\": " << jsonNumber(ra.T_err)
           << ", \"rms_w\": " << jsonNumber(ra.rms) << ", \"t_from\": " << jsonNumber(ra.t_from) << ", \"t_to\": "
           << jsonNumber(ra.t_to) << ", \"relaxations\": " << jsonNumber(ra.relaxations) << ", \"points\": " << ra.points;
@@ -213,7 +214,10 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
       if (r.radial.decided && ref->radial.decided && r.radial.line == ref->radial.line) {
         err_r = r.radial.r_eq - ref->radial.r_eq;
         err = std::fabs(err_r);
-        sigma = std::hypot(r.radial.r_eq_err, ref->radial.r_eq_err);
+        // each r_eq's uncertainty: the fit's standard error and the late
+        // refit's shift (the model's), together
+        sigma = std::hypot(std::hypot(r.radial.r_eq_err, r.radial.r_eq_shift),
+                           std::hypot(ref->radial.r_eq_err, ref->radial.r_eq_shift));
         compared = "fitted radial equilibrium";
       } else if (r.reached && ref->reached) {
         err = std::hypot(r.y - ref->y, r.z - ref->z);
@@ -247,7 +251,7 @@ DuctMigrationSummary summariseDuctMigration(const std::vector<run::RunRecord>& r
       out.table += std::string("# ") + p +
                    ": a, wall s, distance to the reference (equilibrium) / w, |r - r_ref| / w, Ma, tau, "
                    "collision (0 BGK, 1 TRT), stable (1) or stopped by a guard (0), t_end / t_ad, "
-                   "standard error of the fitted radial equilibria's difference / w (NaN: no fit), name\n";
+                   "uncertainty of the fitted radial equilibria's difference (fit errors and late-refit shifts) / w (NaN: no fit), name\n";
       for (const auto& [key, row] : table[p]) out.table += row;
       out.table += "\n\n";
     }

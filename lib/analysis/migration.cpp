@@ -168,6 +168,7 @@ void RadialApproachOptions::validate() const {
   if (!(line_tol > 0) || !std::isfinite(line_tol)) throw std::invalid_argument("radial approach line_tol must be > 0");
   if (!(min_relaxations > 0) || !std::isfinite(min_relaxations))
     throw std::invalid_argument("radial approach min_relaxations must be > 0");
+  if (!(max_shift > 0) || !std::isfinite(max_shift)) throw std::invalid_argument("radial approach max_shift must be > 0");
 }
 
 namespace {
@@ -193,6 +194,29 @@ int approachDf(const gsl_vector* p, void* data, gsl_matrix* J) {
     gsl_matrix_set(J, i, 2, -x * B * e);
   }
   return GSL_SUCCESS;
+}
+}  // namespace
+
+namespace {
+// r = r_eq + B exp(-k tau) by GSL from a start: k from the halves' steps,
+// r_eq the geometric series' limit (the samples must step monotonically).
+NonlinearFit fitOneExponential(const std::vector<double>& tau, const std::vector<double>& r) {
+  const std::size_t h = std::size_t(std::lower_bound(tau.begin(), tau.end(), tau.back() / 2) - tau.begin());
+  const double s1 = r[h] - r[0], s2 = r.back() - r[h], rho = s2 / s1;
+  double k0 = 1.0 / tau.back(), req0 = r.back();
+  if (rho > 0 && rho < 1) {
+    k0 = -std::log(rho) / tau[h];
+    req0 = r.back() + s2 * rho / (1 - rho);
+  }
+  ApproachData data{&tau, &r};
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = approachF;
+  fdf.df = approachDf;
+  fdf.fvv = nullptr;
+  fdf.n = tau.size();
+  fdf.p = 3;
+  fdf.params = &data;
+  return fitNonlinear(fdf, {req0, r[0] - req0, k0}, 400, 1e-12, 1e-12, 1e-14);
 }
 }  // namespace
 
@@ -234,23 +258,7 @@ RadialApproach fitRadialApproach(const CrossSectionTrajectory& tr, const RadialA
     a.reason = "r does not approach monotonically (the thirds of the span do not step the same way by less)";
     return a;
   }
-  // Start: k from the halves' steps, r_eq the geometric series' limit.
-  const std::size_t h = at(tau.back() / 2);
-  const double s1 = r[h] - r[0], s2 = r.back() - r[h], rho = s2 / s1;
-  double k0 = 1.0 / tau.back(), req0 = r.back();
-  if (rho > 0 && rho < 1) {
-    k0 = -std::log(rho) / tau[h];
-    req0 = r.back() + s2 * rho / (1 - rho);
-  }
-  ApproachData data{&tau, &r};
-  gsl_multifit_nlinear_fdf fdf;
-  fdf.f = approachF;
-  fdf.df = approachDf;
-  fdf.fvv = nullptr;
-  fdf.n = tau.size();
-  fdf.p = 3;
-  fdf.params = &data;
-  const NonlinearFit nl = fitNonlinear(fdf, {req0, r[0] - req0, k0}, 400, 1e-12, 1e-12, 1e-14);
+  const NonlinearFit nl = fitOneExponential(tau, r);
   const double k = nl.x[2];
   if (nl.status != GSL_SUCCESS || !(k > 0) || !std::isfinite(nl.x[0])) {
     a.reason = "the fit did not converge to a decaying approach (GSL status " + std::to_string(nl.status) + ")";
@@ -264,9 +272,17 @@ RadialApproach fitRadialApproach(const CrossSectionTrajectory& tr, const RadialA
   a.T_err = nl.err[2] / (k * k);
   a.rms = std::sqrt(nl.chisq / double(tau.size()));
   a.relaxations = tau.back() / a.T;
-  a.decided = a.relaxations >= o.min_relaxations;
+  // The model check: the same fit over the last two thirds of the span.
+  std::vector<double> tau2, r2;
+  for (std::size_t i = q1; i < tau.size(); ++i) tau2.push_back(tau[i] - tau[q1]), r2.push_back(r[i]);
+  const NonlinearFit late = fitOneExponential(tau2, r2);
+  if (late.status == GSL_SUCCESS && late.x[2] > 0 && std::isfinite(late.x[0])) a.r_eq_shift = late.x[0] - a.r_eq;
+  const bool long_enough = a.relaxations >= o.min_relaxations;
+  const bool holds = std::fabs(a.r_eq_shift) <= o.max_shift;  // false for NaN
+  a.decided = long_enough && holds;
   a.reason = std::string("approaching r_eq on the ") + name(a.line) + (a.B > 0 ? " from outside" : " from inside") +
-             (a.decided ? "" : ", over less than min_relaxations relaxation times");
+             (long_enough ? "" : ", over less than min_relaxations relaxation times") +
+             (holds ? "" : ", one exponential does not hold (the late refit moves r_eq by more than max_shift)");
   return a;
 }
 

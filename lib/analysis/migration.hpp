@@ -4,6 +4,7 @@
 // equilibrium, and which symmetry line of the cross-section that lies on.
 // Pure functions on time series; positions in units of the duct half-width w
 // (square duct: w = h), time in advection times t_ad.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -104,15 +105,22 @@ struct RadialApproachOptions {
   double t_from = 20;            // t_ad: after the release transient (the capsule's deformation)
   double line_tol = 0.02;        // w: every sample used must lie on the start's line within this
   double min_relaxations = 1.0;  // the fit's span (t_end - t_from) / T at least this for a decided r_eq
+  // The model check: r_eq refitted over the span's last two thirds moves by
+  // at most this (w) for a decided r_eq. Far from r_eq, or with a second,
+  // slower mode, one exponential does not hold and the refit moves (the
+  // a = 5 speed-accuracy run: 0.026w); a twentieth of the 0.02w within which
+  // Fig. 4 calls an equilibrium on a line.
+  double max_shift = 1e-3;
   void validate() const;         // throws std::invalid_argument naming the field
 };
 
 struct RadialApproach {
   bool fitted = false;    // the fit converged to a decaying approach (T > 0)
-  bool decided = false;   // fitted over at least min_relaxations relaxation times
+  bool decided = false;   // fitted over at least min_relaxations relaxation times, refit within max_shift
   std::string reason;     // why not fitted, or what it found
   EquilibriumType line = EquilibriumType::Other;  // the line the capsule moves on
-  double r_eq = 0, r_eq_err = 0;  // w
+  double r_eq = 0, r_eq_err = 0;  // w; r_eq_err: the fit's standard error
+  double r_eq_shift = NAN;        // w: r_eq refitted over the last two thirds minus r_eq (NaN: refit failed)
   double B = 0;                   // w: r - r_eq at t_from (> 0: approached from outside)
   double T = 0, T_err = 0;        // t_ad: relaxation time
   double rms = 0;                 // w: residual RMS

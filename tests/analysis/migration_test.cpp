@@ -192,6 +192,7 @@ TEST(Migration, RadialApproachRecoversTheEquilibriumFromTwoRelaxationTimes) {
     // B is r - r_eq at t_from
     EXPECT_NEAR(a.B, B * std::exp(-20.0 / 350), 1e-9);
     EXPECT_NEAR(a.relaxations, 580.0 / 350, 1e-9);
+    EXPECT_NEAR(a.r_eq_shift, 0, 1e-9);  // one exponential: the late refit agrees
   }
   // With jitter of 2e-5 w (the centroid's lattice ripple) r_eq stays within
   // 1 % of the offset and the quoted error is of the size of the miss.
@@ -212,6 +213,18 @@ TEST(Migration, RadialApproachIsUndecidedOrRefusedWhereItCannotHold) {
   ASSERT_TRUE(shortRun.fitted) << shortRun.reason;
   EXPECT_FALSE(shortRun.decided);
   EXPECT_NEAR(shortRun.r_eq, 0.58, 1e-6);
+  // Two modes (a fast one and a slow one still going): the late refit moves
+  // r_eq, so it is fitted but not decided.
+  CrossSectionTrajectory two = onLine(M_PI / 4, 0.58, 0.02, 100, 2.0, 600, 0);
+  for (std::size_t i = 0; i < two.t.size(); ++i) {
+    const double dr = 0.02 * std::exp(-two.t[i] / 1500);
+    two.y[i] += dr * std::cos(M_PI / 4), two.z[i] += dr * std::sin(M_PI / 4);
+  }
+  const RadialApproach t2 = fitRadialApproach(two);
+  ASSERT_TRUE(t2.fitted) << t2.reason;
+  EXPECT_GT(std::fabs(t2.r_eq_shift), 1e-3) << t2.r_eq_shift;
+  EXPECT_FALSE(t2.decided);
+  EXPECT_NE(t2.reason.find("does not hold"), std::string::npos) << t2.reason;
   // A start off every line (Fig. 4's (0.4, 0.2)w): no radial fit.
   CrossSectionTrajectory off = onLine(0.4636, 0.447, 0.01, 300, 2.0, 600, 0);
   EXPECT_FALSE(fitRadialApproach(off).fitted);
@@ -232,6 +245,9 @@ TEST(Migration, RadialApproachIsUndecidedOrRefusedWhereItCannotHold) {
   EXPECT_NE(o.reason.find("monoton"), std::string::npos) << o.reason;
   RadialApproachOptions bad;
   bad.min_relaxations = 0;
+  EXPECT_THROW(fitRadialApproach(ring, bad), std::invalid_argument);
+  bad = {};
+  bad.max_shift = -1;
   EXPECT_THROW(fitRadialApproach(ring, bad), std::invalid_argument);
 }
 
