@@ -147,14 +147,8 @@ GrowthRate spiralGrowthRate(const std::vector<double>& t, const std::vector<doub
   const double det = scc * sss - scs * scs;
   double x0[4] = {det != 0 ? (szc * sss - szs * scs) / det : zz.front(), det != 0 ? (szs * scc - szc * scs) / det : 0, 0.0, w0};
   SpiralData data{&tau, &zz};
-  gsl_multifit_nlinear_fdf fdf;
-  fdf.f = spiralF;
-  fdf.df = spiralDf;
-  fdf.fvv = nullptr;
-  fdf.n = tau.size();
-  fdf.p = 4;
-  fdf.params = &data;
-  const NonlinearFit nl = fitNonlinear(fdf, {x0[0], x0[1], x0[2], x0[3]}, 400, 1e-12, 1e-12, 1e-14);
+  const NonlinearFit nl =
+      fitNonlinear(spiralF, spiralDf, tau.size(), &data, {x0[0], x0[1], x0[2], x0[3]}, 400, 1e-12, 1e-12, 1e-14);
   const int status = nl.status;
   GrowthRate g;
   g.rate = nl.x[2];

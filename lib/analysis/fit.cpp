@@ -60,4 +60,16 @@ NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<doubl
   return fit;
 }
 
+NonlinearFit fitNonlinear(ResidualFunction f, JacobianFunction df, std::size_t n, void* params, const std::vector<double>& x0,
+                          std::size_t max_iter, double xtol, double gtol, double ftol) {
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = f;
+  fdf.df = df;
+  fdf.fvv = nullptr;
+  fdf.n = n;
+  fdf.p = x0.size();
+  fdf.params = params;
+  return fitNonlinear(fdf, x0, max_iter, xtol, gtol, ftol);
+}
+
 }  // namespace softpair::analysis

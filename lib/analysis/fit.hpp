@@ -30,6 +30,12 @@ struct NonlinearFit {
 };
 NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<double>& x0, std::size_t max_iter, double xtol,
                           double gtol, double ftol);
+// The same from a residual f and its Jacobian df over n points, with as many
+// parameters as x0 (no second derivatives: fvv null).
+using ResidualFunction = int (*)(const gsl_vector*, void*, gsl_vector*);
+using JacobianFunction = int (*)(const gsl_vector*, void*, gsl_matrix*);
+NonlinearFit fitNonlinear(ResidualFunction f, JacobianFunction df, std::size_t n, void* params, const std::vector<double>& x0,
+                          std::size_t max_iter, double xtol, double gtol, double ftol);
 
 // Observed order of convergence from errors e at grid spacings h: slope of
 // log e against log h (least squares over all points).

@@ -209,14 +209,7 @@ NonlinearFit fitOneExponential(const std::vector<double>& tau, const std::vector
     req0 = r.back() + s2 * rho / (1 - rho);
   }
   ApproachData data{&tau, &r};
-  gsl_multifit_nlinear_fdf fdf;
-  fdf.f = approachF;
-  fdf.df = approachDf;
-  fdf.fvv = nullptr;
-  fdf.n = tau.size();
-  fdf.p = 3;
-  fdf.params = &data;
-  return fitNonlinear(fdf, {req0, r[0] - req0, k0}, 400, 1e-12, 1e-12, 1e-14);
+  return fitNonlinear(approachF, approachDf, tau.size(), &data, {req0, r[0] - req0, k0}, 400, 1e-12, 1e-12, 1e-14);
 }
 }  // namespace
 

@@ -207,14 +207,7 @@ DampingFit fitDamping(const std::vector<Extremum>& extrema, double skip_periods)
   const double An = std::max(1e-12, 0.5 * std::fabs(used[used.size() - 1].y - used[used.size() - 2].y));
   const double g0 = std::max(1e-6, std::log(A0 / An) / std::max(1e-9, used.back().t - used.front().t));
   DampingData data{&used, fit.t0};
-  gsl_multifit_nlinear_fdf fdf;
-  fdf.f = dampingF;
-  fdf.df = dampingDf;
-  fdf.fvv = nullptr;
-  fdf.n = used.size();
-  fdf.p = 3;
-  fdf.params = &data;
-  const NonlinearFit nl = fitNonlinear(fdf, {A0, g0, ye0}, 200, 1e-10, 1e-10, 1e-12);
+  const NonlinearFit nl = fitNonlinear(dampingF, dampingDf, used.size(), &data, {A0, g0, ye0}, 200, 1e-10, 1e-10, 1e-12);
   fit.converged = nl.converged;
   fit.amplitude = nl.x[0];
   fit.gamma = nl.x[1];
