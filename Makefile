@@ -4,7 +4,7 @@ JOBS ?= 2
 # Debian packages the project uses (README: Dependencies).
 DEB_PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev libgtest-dev libtoml11-dev gnuplot-nox hdf5-tools python3-h5py munge slurmctld slurmd slurm-client
 
-.PHONY: all deps build test validate demo bench clean paper fig2-speed fig4-stability fig12-critical fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
+.PHONY: all deps build test validate demo bench clean paper fig2-speed fig4-stability fig4-speed fig12-critical fig8 fig10 fig12 fig15 fig17 fig18 fig19 fig7-convergence
 
 all: build
 

@@ -67,7 +67,7 @@ commands:
              (each task runs: sweep SWEEP.toml --task NAME; requeued at the time limit)
   check      print a scene's derived lattice values and warnings: check SCENE.toml [--set ...]
   duct       steady flow in a rectangular duct: profile (CSV) for a plot
-             --out DIR  --nodes N (across 2h)  --re RE_C  --precision  --collision
+             --out DIR  --nodes N (across 2h)  --re RE_C  --tau T  --precision  --collision
   analyse    post-process finished runs: analyse shear-pair|speed-accuracy|duct-migration|duct-pair|pair-dynamics|pair-outlines|critical-la --out DIR RUN_DIR...
              (pair-dynamics: --vary La|z0|dx0, the parameter the figure varies;
              --claims varied|confinement, the paper's statements it judges)
