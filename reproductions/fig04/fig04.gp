@@ -31,7 +31,7 @@ do for [term in "pngcairo svg"] {
     files = ""
     do for [i = 1:5] { if (ok(run(re, i))) { files = files." ".i } }
     extra = (p == 1 && ok("re10_la10_start2/trajectory.dat")) ? 1 : 0
-    if (strlen(files) == 0) { set label 9 "no runs yet" at 0.4,0.5; plot NaN notitle; unset label 9 }
+    if (strlen(files) == 0) { set label 9 "no runs at this tier" at 0.3,0.5; plot NaN notitle; unset label 9 }
     if (strlen(files) > 0 && !extra) {
     plot for [k in files] run(re, int(k)) using 2:3 with lines lw 2 lc rgb colour(int(k)) title "La = ".word(la, int(k)), \
          for [k in files] run(re, int(k)) every ::0::0 using 2:3 with points pt 6 ps 1.6 lc rgb "grey50" notitle, \
