@@ -31,10 +31,16 @@ double observedOrder(const std::vector<double>& h, const std::vector<double>& e)
   return fitLinear(lh, le).slope;
 }
 
-NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<double>& x0, std::size_t max_iter, double xtol,
-                          double gtol, double ftol) {
-  const std::size_t n = fdf.n, p = fdf.p;
-  if (x0.size() != p) throw std::invalid_argument("fitNonlinear: x0 has the wrong size");
+NonlinearFit fitNonlinear(ResidualFunction f, JacobianFunction df, std::size_t n, void* data, const std::vector<double>& x0,
+                          std::size_t max_iter, double xtol, double gtol, double ftol) {
+  const std::size_t p = x0.size();
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = f;
+  fdf.df = df;
+  fdf.fvv = nullptr;  // no second derivatives (no geodesic acceleration)
+  fdf.n = n;
+  fdf.p = p;
+  fdf.params = data;
   gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
   gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, p);
   std::vector<double> start = x0;
@@ -47,8 +53,8 @@ NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<doubl
   const gsl_vector* x = gsl_multifit_nlinear_position(w);
   gsl_matrix* covar = gsl_matrix_alloc(p, p);
   gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
-  const gsl_vector* f = gsl_multifit_nlinear_residual(w);
-  gsl_blas_ddot(f, f, &fit.chisq);
+  const gsl_vector* residual = gsl_multifit_nlinear_residual(w);
+  gsl_blas_ddot(residual, residual, &fit.chisq);
   const double dof = double(n) - double(p);
   const double scale = dof > 0 ? std::sqrt(fit.chisq / dof) : 0;
   for (std::size_t i = 0; i < p; ++i) {
@@ -58,18 +64,6 @@ NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<doubl
   gsl_matrix_free(covar);
   gsl_multifit_nlinear_free(w);
   return fit;
-}
-
-NonlinearFit fitNonlinear(ResidualFunction f, JacobianFunction df, std::size_t n, void* params, const std::vector<double>& x0,
-                          std::size_t max_iter, double xtol, double gtol, double ftol) {
-  gsl_multifit_nlinear_fdf fdf;
-  fdf.f = f;
-  fdf.df = df;
-  fdf.fvv = nullptr;
-  fdf.n = n;
-  fdf.p = x0.size();
-  fdf.params = params;
-  return fitNonlinear(fdf, x0, max_iter, xtol, gtol, ftol);
 }
 
 }  // namespace softpair::analysis

@@ -18,23 +18,21 @@ LinearFit fitLinear(const std::vector<double>& x, const std::vector<double>& y);
 // (every y must be > 0). Returns {log A, -lambda, ...}.
 LinearFit fitExponential(const std::vector<double>& t, const std::vector<double>& y);
 
-// GSL nonlinear least squares (trust region, Levenberg-Marquardt) of fdf
-// from x0: the parameters, their standard errors scaled by the residual
-// (sqrt(chisq / dof); 0 without degrees of freedom: the data carry no given
-// uncertainty), the residual sum of squares and whether the driver converged.
+// GSL nonlinear least squares (trust region, Levenberg-Marquardt) of the
+// residual f with Jacobian df over n points (`data` passed to both), with as
+// many parameters as x0, from x0: the parameters, their standard errors
+// scaled by the residual (sqrt(chisq / dof); 0 without degrees of freedom:
+// the data carry no given uncertainty), the residual sum of squares and
+// whether the driver converged.
 struct NonlinearFit {
   std::vector<double> x, err;
   double chisq = 0;
   int status = 0;
   bool converged = false;
 };
-NonlinearFit fitNonlinear(gsl_multifit_nlinear_fdf& fdf, const std::vector<double>& x0, std::size_t max_iter, double xtol,
-                          double gtol, double ftol);
-// The same from a residual f and its Jacobian df over n points, with as many
-// parameters as x0 (no second derivatives: fvv null).
 using ResidualFunction = int (*)(const gsl_vector*, void*, gsl_vector*);
 using JacobianFunction = int (*)(const gsl_vector*, void*, gsl_matrix*);
-NonlinearFit fitNonlinear(ResidualFunction f, JacobianFunction df, std::size_t n, void* params, const std::vector<double>& x0,
+NonlinearFit fitNonlinear(ResidualFunction f, JacobianFunction df, std::size_t n, void* data, const std::vector<double>& x0,
                           std::size_t max_iter, double xtol, double gtol, double ftol);
 
 // Observed order of convergence from errors e at grid spacings h: slope of
