@@ -3,7 +3,8 @@
 # drifting bandwidth hits both alike (issue 14, item 2): `softpair bench
 # --capsules 2 --half` (capsules by halves, FP32) at the sweep tier (280 x 80
 # x 40, a = 8, 1280 faces) and at the paper's pair box (560 x 160 x 80, a = 16,
-# 5120 faces), 1 and 2 threads. One JSON line per call, with the label of the
+# 5120 faces), 1 and 2 threads, in the duct's flow (the bench's default --re-c 10
+# since session 22; earlier lines ran at rest). One JSON line per call, with the label of the
 # build ("A" or "B") and the round; each line carries its build's commit.
 # usage: run_coupling_ab.sh A_SOFTPAIR B_SOFTPAIR ROUNDS OUT.jsonl
 set -eu

@@ -46,7 +46,8 @@ commands:
              --precision fp64|fp32  --collision bgk|trt  --threads T
              --force uniform|field  --tau T  --repetitions R  --steps S  --json
              --capsules N [--faces F --a A]: cost of N capsules in a duct
-             (default the paper's pair box 560x160x80, a = 16, 5120 faces);
+             (default the paper's pair box 560x160x80, a = 16, 5120 faces)
+             in its flow at --re-c R (default 10; 0: fluid at rest);
              --half: its half y >= 0 by symmetry; --compare-half: whole and
              half alternately (--repetitions rounds), with the median ratios;
              in the half box the capsules go by halves (mirror symmetry) unless
@@ -106,6 +107,7 @@ int capsuleBench(cli::Args& a, long capsules) {
   const bool compare_mirror = a.flag("compare-mirror");
   cfg.half = a.flag("half");
   cfg.mirror = !a.flag("whole-meshes");
+  cfg.re_c = a.number("re-c", 10);
   const long rounds = a.integer("repetitions", 3);
   a.finish();
   if (compare_half) {

@@ -30,11 +30,26 @@ CapsuleBenchResult runCapsuleBench(const CapsuleBenchConfig& cfg) {
     box.setFace(1, boundary::Low, boundary::FaceKind::Symmetry);
     yc = -0.5;
   }
+  if (!(cfg.re_c >= 0)) throw std::invalid_argument("--re-c must be >= 0");
+  // Plane Poiseuille across z as the force's scale, U_max = g h^2 / (2 nu);
+  // the start profile is the product of the two parabolas (walls half-way
+  // outside the first and last nodes), near the duct's steady flow, which the
+  // force then sustains.
+  const double h = 0.5 * nz, u_max = cfg.re_c * fp.viscosity() / h;
+  fp.body_force = {2 * fp.viscosity() * u_max / (h * h), 0, 0};
+  const long y_offset = cfg.half ? cfg.box.nodes[1] / 2 : 0;  // half box: y >= the whole box's centre
   auto fluid = lattice::Fluid::create(box, fp);
-  fluid->initialise([](long, long, long, double& rho, lattice::Vec3& u) { rho = 1; u = {0, 0, 0}; });
+  fluid->initialise([&](long, long y, long z, double& rho, lattice::Vec3& u) {
+    const double sy = (double(y + y_offset) + 0.5) / ny, sz = (double(z) + 0.5) / nz;
+    rho = 1;
+    u = {16 * u_max * sy * (1 - sy) * sz * (1 - sz), 0, 0};
+  });
   membrane::CapsuleParams cp;
-  cp.law = membrane::ElasticLaw::skalak(1e-3, 2e-3);
-  cp.kappa_b = 0.00287 * 1e-3 * cfg.radius * cfg.radius;
+  // The duct pairs' capsule (paper §4.1): La = kappa_s a / (rho nu^2) = 10,
+  // kappa_alpha = 2 kappa_s, kappa_b = 0.00287 kappa_s a^2 (reduced moduli).
+  const double kappa_s = 10 * fp.viscosity() * fp.viscosity() / cfg.radius;
+  cp.law = membrane::ElasticLaw::skalak(kappa_s, 2 * kappa_s);
+  cp.kappa_b = 0.00287 * kappa_s * cfg.radius * cfg.radius;
   std::vector<membrane::Capsule> caps;
   for (int c = 0; c < cfg.capsules; ++c) {
     const membrane::Vec3 centre(nx * (c + 0.5) / cfg.capsules, yc, 0.5 * (nz - 1) + (c % 2 ? 0.15 : -0.15) * nz);
@@ -67,7 +82,7 @@ std::string CapsuleBenchResult::toJson(const CapsuleBenchConfig& cfg) const {
     << ", \"half\": " << (cfg.half ? "true" : "false") << ", \"mirrored_meshes\": " << (cfg.half && cfg.mirror ? "true" : "false")
     << ", \"precision\": \"" << lattice::name(cfg.fluid.precision) << "\", \"capsules\": " << cfg.capsules
     << ", \"faces\": " << 20 * (1 << (2 * cfg.subdivisions)) << ", \"vertices_per_capsule\": " << vertices
-    << ", \"radius\": " << cfg.radius << ", \"threads\": " << cfg.threads << ", \"steps\": " << steps
+    << ", \"radius\": " << cfg.radius << ", \"re_c\": " << cfg.re_c << ", \"threads\": " << cfg.threads << ", \"steps\": " << steps
     << ", \"fluid_ms\": " << fluid_ms << ", \"membrane_ms\": " << membrane_ms << ", \"spread_ms\": " << spread_ms
     << ", \"interpolate_ms\": " << interpolate_ms << ", \"overhead_fraction\": " << overhead_fraction
     << ", \"git_commit\": \"" << run::gitCommit() << "\"}";

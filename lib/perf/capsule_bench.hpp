@@ -21,6 +21,14 @@ struct CapsuleBenchConfig {
   bool half = false;
   // In the half box: the capsules computed by halves (run::CapsuleFlowParams::mirror_meshes).
   bool mirror = true;
+  // The duct's flow at this Reynolds number Re_c = U_max h / nu (h = nz/2):
+  // a body force and a matching initial profile, so that the capsules move and
+  // deform and the fluid's populations are those of a run. 0: fluid at rest
+  // (the bench before session 22). At rest, the membrane's round-off forces
+  // leave velocities that decay into FP32 subnormals, and the fluid step slows
+  // from 5.6 to 9.3 ms over 600 steps at the paper's box: a rest state
+  // understates the coupling's share.
+  double re_c = 10;
 };
 
 struct CapsuleBenchResult {
