@@ -300,13 +300,14 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   };
   std::vector<std::string> claims;
   const auto text = [](const std::string& t) { return jsonString(t); };
-  if (const auto* c = cell(1, 3))
+  // Judged only over decided runs: a panel of failed runs says nothing of the share.
+  if (const auto* c = cell(1, 3); c && c->decided > 0)
     claims.push_back(claim("La = 1, dx0 = 3a: share of starts that capture", "about 0.9",
                            jsonNumber(c->capture_fraction), std::fabs(c->capture_fraction - 0.9) <= 0.1,
                            "within 0.1 of 0.9 (6 of the panel's 61 starts), over its " + std::to_string(c->decided) +
                                " decided runs"));
   else
-    claims.push_back(claim("La = 1, dx0 = 3a: share of starts that capture", "about 0.9", text("no La = 1, dx0 = 3a run yet"),
+    claims.push_back(claim("La = 1, dx0 = 3a: share of starts that capture", "about 0.9", text("no decided La = 1, dx0 = 3a run yet"),
                            false, "within 0.1 of 0.9", false));
   // A capture trend: yes/no, then each compared group's fractions over its common starts.
   const auto trend = [&](bool holds, const std::vector<PairMapStatements::Compared>& groups, const std::string& group,
