@@ -8,6 +8,7 @@
 #include <vector>
 #include <stdexcept>
 
+#include "analysis/duct_flow.hpp"
 #include "membrane/mesh.hpp"
 #include "run/capsule_flow.hpp"
 #include "run/version.hpp"
@@ -31,18 +32,21 @@ CapsuleBenchResult runCapsuleBench(const CapsuleBenchConfig& cfg) {
     yc = -0.5;
   }
   if (!(cfg.re_c >= 0)) throw std::invalid_argument("--re-c must be >= 0");
-  // Plane Poiseuille across z as the force's scale, U_max = g h^2 / (2 nu);
-  // the start profile is the product of the two parabolas (walls half-way
-  // outside the first and last nodes), near the duct's steady flow, which the
-  // force then sustains.
-  const double h = 0.5 * nz, u_max = cfg.re_c * fp.viscosity() / h;
-  fp.body_force = {2 * fp.viscosity() * u_max / (h * h), 0, 0};
-  const long y_offset = cfg.half ? cfg.box.nodes[1] / 2 : 0;  // half box: y >= the whole box's centre
+  // The duct's steady flow, as a run starts from it (run/scene_run.cpp):
+  // U_max = Re_c nu / h (h = nz/2), the force that drives it and the series
+  // profile, centred on the whole box's axis (the half box's y = -1/2).
+  const double h = 0.5 * nz, w = 0.5 * ny, bs = std::min(h, w), bl = std::max(h, w);
+  const double u_max = cfg.re_c * fp.viscosity() / h;
+  const double g = u_max / analysis::rectangularDuctVelocity(0, 0, bs, bl, 1.0, fp.viscosity());
+  fp.body_force = {g, 0, 0};
+  const double zc = 0.5 * (nz - 1);
   auto fluid = lattice::Fluid::create(box, fp);
   fluid->initialise([&](long, long y, long z, double& rho, lattice::Vec3& u) {
-    const double sy = (double(y + y_offset) + 0.5) / ny, sz = (double(z) + 0.5) / nz;
+    const double sy = double(y) - yc, sz = double(z) - zc;
     rho = 1;
-    u = {16 * u_max * sy * (1 - sy) * sz * (1 - sz), 0, 0};
+    u = {h <= w ? analysis::rectangularDuctVelocity(sz, sy, bs, bl, g, fp.viscosity())
+                : analysis::rectangularDuctVelocity(sy, sz, bs, bl, g, fp.viscosity()),
+         0, 0};
   });
   membrane::CapsuleParams cp;
   // The duct pairs' capsule (paper §4.1): La = kappa_s a / (rho nu^2) = 10,
