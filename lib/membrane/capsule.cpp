@@ -69,14 +69,22 @@ std::vector<std::pair<int, ElementState>> Capsule::badElements(const std::vector
   return bad;
 }
 
-void Capsule::checkElements(const std::vector<Vec3>& x) const {
+int Capsule::checkElements(const std::vector<Vec3>& x) const {
   const auto bad = badElements(x);
-  if (!bad.empty()) throw ElementError(bad.front().first, bad.front().second);
+  int inverted = 0;
+  for (const auto& [element, state] : bad) {
+    if (state == ElementState::Inverted && params_.inversion == CapsuleParams::Inversion::Count) {
+      inverted += mirror_ && !mirror_->selfFace(element) ? 2 : 1;  // a checked element stands for its twin too
+      continue;
+    }
+    throw ElementError(element, state);
+  }
+  return inverted;
 }
 
 CapsuleEnergies Capsule::addForces(const std::vector<Vec3>& x, std::vector<Vec3>& f) const {
   if (f.size() != x.size()) throw std::invalid_argument("Capsule::addForces: force array size mismatch");
-  checkElements(x);
+  inverted_ = checkElements(x);
   if (mirror_) return addMirroredForces(x, f);
   CapsuleEnergies E;
   const ElasticLaw& law = params_.law;

@@ -26,6 +26,12 @@ struct CapsuleParams {
   double kappa_b = 0.0;  // bending modulus (paper eq. 3); 0 = no bending
   BendingReference bending_reference = BendingReference::RestShape;
   double kappa_v = 0.0;  // volume penalty modulus κV; 0 = no penalty
+  // An inverted element (its normal against its neighbours'): Fail throws
+  // ElementError; Count goes on and counts it (invertedElements()). The FE
+  // forces are defined for a flipped triangle too (I1, I2 do not see the
+  // flip, pitfalls.md) and the paper's method reports no such check; a
+  // degenerate element or a non-finite position fails either way.
+  enum class Inversion { Fail, Count } inversion = Inversion::Fail;
   void validate() const;  // throws std::invalid_argument
 };
 
@@ -93,8 +99,11 @@ class Capsule {
   // deformed normal against the area-weighted normals of the three
   // edge-neighbouring faces (rotation invariant, see elasticity.hpp).
   std::vector<std::pair<int, ElementState>> badElements(const std::vector<Vec3>& x) const;
-  // Throws ElementError for the first bad element.
-  void checkElements(const std::vector<Vec3>& x) const;
+  // Throws ElementError for the first bad element (with Inversion::Count,
+  // the first degenerate one) and returns how many are inverted.
+  int checkElements(const std::vector<Vec3>& x) const;
+  // Inverted elements at the last addForces() (0 unless Inversion::Count).
+  int invertedElements() const { return inverted_; }
 
   CapsuleDiagnostics diagnostics(const std::vector<Vec3>& x) const;
   CapsuleDiagnostics diagnostics() const { return diagnostics(x_); }
@@ -126,6 +135,7 @@ class Capsule {
   // scratch (one capsule is never checked on two threads at once).
   std::vector<int> normalFaces_;
   mutable std::vector<Vec3> normals_;
+  mutable int inverted_ = 0;  // of the last addForces (one capsule per thread: no sharing)
 };
 
 }  // namespace softpair::membrane

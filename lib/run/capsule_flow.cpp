@@ -84,6 +84,7 @@ CapsuleFlow::CapsuleFlow(std::unique_ptr<lattice::Fluid> fluid, std::vector<memb
     }
   }
   energies_.resize(capsules_.size());
+  resetInversions();
   meanVelocity_.assign(capsules_.size(), coupling::Vec3{0, 0, 0});
   forces_.resize(capsules_.size());
 }
@@ -176,6 +177,11 @@ void CapsuleFlow::step() {
   }
   for (const auto& msg : failure)
     if (!msg.empty()) throw SimulationFailure(msg);
+  for (std::size_t c = 0; c < capsules_.size(); ++c)
+    if (const int n = capsules_[c].invertedElements(); n > 0) {
+      inversions_[c].most = std::max(inversions_[c].most, n);
+      ++inversions_[c].steps;
+    }
   if (capsules_.size() > 1 && capsulesMayTouch()) {
     membrane::NodeSet nodes;
     for (std::size_t c = 0; c < capsules_.size(); ++c)

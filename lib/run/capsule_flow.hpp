@@ -82,6 +82,15 @@ class CapsuleFlow {
   const std::vector<coupling::Vec3>& meanVelocity() const { return meanVelocity_; }
   // Membrane energies of the last step's forces, per capsule.
   const std::vector<membrane::CapsuleEnergies>& energies() const { return energies_; }
+  // Inverted elements per capsule since the last resetInversions() (capsules
+  // that count them, membrane::CapsuleParams::Inversion::Count): the most at
+  // one step, and the number of steps with any.
+  struct InversionTally {
+    int most = 0;
+    long steps = 0;
+  };
+  const std::vector<InversionTally>& inversions() const { return inversions_; }
+  void resetInversions() { inversions_.assign(capsules_.size(), InversionTally{}); }
   // Capsules computed by halves on a symmetry plane (mirror_meshes).
   bool mirrored(std::size_t c) const { return capsules_[c].mirror() != nullptr; }
   // Force spread beyond walls in the last step (should stay zero).
@@ -103,6 +112,7 @@ class CapsuleFlow {
   CapsuleFlowParams params_;
   coupling::ImmersedBoundary ib_;
   std::vector<membrane::CapsuleEnergies> energies_;
+  std::vector<InversionTally> inversions_;
   std::vector<std::vector<membrane::Vec3>> externalForce_;  // per capsule and vertex (empty: none)
   std::vector<coupling::Vec3> meanVelocity_;
   coupling::Vec3 dropped_{0, 0, 0};

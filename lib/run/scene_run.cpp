@@ -135,6 +135,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
                                                     : membrane::ElasticLaw::skalak(d.kappa_s[k], c.kappa_alpha * d.kappa_s[k]);
     cp.kappa_b = d.kappa_b[k];
     cp.kappa_v = d.kappa_v[k];
+    if (s.count_inverted_elements) cp.inversion = membrane::CapsuleParams::Inversion::Count;
     int level = 0;
     while (20 * (1 << (2 * level)) < c.faces) ++level;
     const membrane::Vec3 centre(cx + c.position[0] * s.a, cy + c.position[1] * s.a,
@@ -205,11 +206,15 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   const bool with_csv = options.resume && file.hasAttribute("csv") ? file.numberAttribute("csv") != 0 : options.csv;
   file.setAttribute("csv", with_csv ? 1.0 : 0.0);
 
+  // Counting inverted elements adds two columns over each output interval:
+  // the most at one step, and the fraction of its steps with any.
+  auto columns = kColumns;
+  if (s.count_inverted_elements) columns.insert(columns.end(), {"inverted_max", "inverted_step_fraction"});
   std::vector<io::SeriesWriter> writers;
   std::vector<std::ofstream> csv;
   std::vector<std::string> csv_paths;
   for (std::size_t k = 0; k < s.capsules.size(); ++k) {
-    writers.emplace_back(file, "capsule" + std::to_string(k), kColumns);
+    writers.emplace_back(file, "capsule" + std::to_string(k), columns);
     // Rows written after the checkpoint are recomputed: drop them.
     if (options.resume) writers.back().truncate(restored.series_rows.at(k));
     if (!with_csv) continue;
@@ -220,7 +225,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     } else {
       csv.emplace_back(csv_paths.back());
       csv.back() << "# " << s.name << ", commit " << gitCommit() << "; positions in units of a from the box centre\n# ";
-      for (std::size_t i = 0; i < kColumns.size(); ++i) csv.back() << (i ? "," : "") << kColumns[i];
+      for (std::size_t i = 0; i < columns.size(); ++i) csv.back() << (i ? "," : "") << columns[i];
       csv.back() << "\n";
     }
     csv.back().precision(17);
@@ -305,6 +310,7 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
   };
   const membrane::Vec3 flowDir(1, 0, 0), gradDir(0, 0, 1);
   std::vector<std::array<double, 3>> last_centroids(s.capsules.size());  // x, y, z of the last output (for the stop rule)
+  long interval_start = flow.time();  // the step of the last output (inverted-element tally)
   auto record = [&] {
     const auto t = Clock::now();
     for (std::size_t k = 0; k < flow.capsules().size(); ++k) {
@@ -314,12 +320,17 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
       const auto tp = membrane::profileDeformation(cap.positions(), cap.restMesh().faces, m.centroid, flowDir, gradDir);
       const auto E = cap.energies();
       const double area = membrane::surfaceArea(cap.positions(), cap.restMesh().faces);
-      const std::vector<double> row = {double(flow.time()), flow.time() / d.time_unit_steps,
+      std::vector<double> row = {double(flow.time()), flow.time() / d.time_unit_steps,
                                        (m.centroid[0] - cx) / s.a, (m.centroid[1] - cy) / s.a,
                                        (m.centroid[2] - cz) / s.a, flow.meanVelocity()[k][0],
                                        flow.meanVelocity()[k][1], flow.meanVelocity()[k][2], td.D,
                                        td.inclination * 180 / 3.141592653589793,
                                        area / cap.restArea(), m.volume / cap.restVolume(), E.elastic, E.bending, tp.D};
+      if (s.count_inverted_elements) {
+        const auto& inv = flow.inversions()[k];
+        row.push_back(inv.most);
+        row.push_back(flow.time() > interval_start ? double(inv.steps) / double(flow.time() - interval_start) : 0.0);
+      }
       writers[k].append(row);
       last_centroids[k] = {row[2], row[3], row[4]};
       if (!meshes.empty() && (writers[k].rows() - 1) % d.mesh_outputs == 0) {
@@ -332,6 +343,8 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
       csv[k] << "\n";
       csv[k].flush();
     }
+    flow.resetInversions();
+    interval_start = flow.time();
     snapshot();
     r.output_seconds += seconds(t, Clock::now());
   };

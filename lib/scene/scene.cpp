@@ -189,7 +189,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
 
   const Table& nm = section(t, "numerics", false);
   onlyKeys(nm, "numerics", {"a", "tau", "collision", "precision", "kernel", "trt_magic", "max_mach",
-                                   "wall_repulsion", "symmetry", "hydrodynamic_radius_correction"});
+                                   "wall_repulsion", "symmetry", "hydrodynamic_radius_correction", "inverted_elements"});
   s.a = number(nm, "numerics", "a", 8, false, 2, 256);
   s.fluid.tau = number(nm, "numerics", "tau", 1.0, false, 0.5, 100, true);
   s.fluid.collision = lattice::parseCollision(text(nm, "numerics", "collision", "bgk", {"bgk", "trt"}));
@@ -198,6 +198,7 @@ Scene parseScene(const std::string& source, const std::string& name, const std::
   s.kernel = coupling::parseKernel(text(nm, "numerics", "kernel", "3pt", {"2pt", "3pt", "4pt"}));
   s.wall_repulsion = flag(nm, "numerics", "wall_repulsion", false);
   s.symmetry_y = text(nm, "numerics", "symmetry", "none", {"none", "y"}) == "y";
+  s.count_inverted_elements = text(nm, "numerics", "inverted_elements", "fail", {"fail", "count"}) == "count";
   // The IB widens a capsule by about half a lattice spacing (3-point kernel:
   // validation/capsule_shear/radius/README.md); a correction beyond the 4-point
   // kernel's half-width (2 dx) or a fifth of a is no correction but a new radius.
@@ -411,7 +412,8 @@ std::string Derived::describe(const Scene& s) const {
     << ", a = " << s.a
     << " dx, tau = " << s.fluid.tau << " (nu = " << nu << "), " << lattice::name(s.fluid.collision) << ", "
     << lattice::name(s.fluid.precision) << ", IB kernel " << coupling::name(s.kernel)
-    << (s.wall_repulsion ? ", wall repulsion" : "") << "\n";
+    << (s.wall_repulsion ? ", wall repulsion" : "")
+    << (s.count_inverted_elements ? ", inverted membrane elements counted (not fatal)" : "") << "\n";
   if (s.radius_correction > 0)
     o << "  radius      meshes at a - " << s.radius_correction << " = " << s.meshRadius()
       << " dx (hydrodynamic radius correction; Ca, La, kappa_b on the nominal a)\n";

@@ -52,6 +52,10 @@ struct Scene {
   // mirror-symmetric about the plane y = 0 (every capsule centred on it),
   // with a symmetry face there (and, across a periodic y, at y = L_y/2 too).
   bool symmetry_y = false;
+  // [numerics] inverted_elements = "fail" (default) | "count": whether a run
+  // ends at a membrane element turned over against its neighbours, or goes
+  // on and counts them in its series (membrane::CapsuleParams::Inversion).
+  bool count_inverted_elements = false;
   std::vector<CapsuleSpec> capsules;
   double run_length = 1;    // strain gamma_dot t (shear) or advection times t/t_ad (duct)
   long run_steps = 0;       // [run] steps: the run length in lattice steps instead (0 = not given)

@@ -137,6 +137,39 @@ TEST(Capsule, InvertedElementIsReportedWithItsIndex) {
   EXPECT_TRUE(cap.badElements(affine(m.vertices, rotation(3.1, Vec3::UnitX()))).empty());
 }
 
+// With Inversion::Count the same flip is counted, not fatal: the forces are
+// computed (finite, and those of the flipped shape: the invariants do not see
+// the flip) and a degenerate element still fails.
+TEST(Capsule, InvertedElementIsCountedWhenAsked) {
+  const Mesh m = icosphere(3, kA);
+  CapsuleParams p{ElasticLaw::skalak(1.0, 2.0), 0.0, BendingReference::RestShape, 0.0};
+  p.inversion = CapsuleParams::Inversion::Count;
+  const Capsule cap(m, p);
+  std::vector<Vec3> F(m.vertices.size(), Vec3::Zero());
+  cap.addForces(m.vertices, F);
+  EXPECT_EQ(cap.invertedElements(), 0);
+  auto x = m.vertices;
+  const Face& f = m.faces[417];
+  const Vec3 mid = 0.5 * (x[f[1]] + x[f[2]]);
+  x[f[0]] = mid + 0.15 * (mid - x[f[0]]);
+  ASSERT_NO_THROW(cap.addForces(x, F));
+  EXPECT_EQ(cap.invertedElements(), 1);
+  EXPECT_TRUE(std::isfinite(maxNorm(F)));
+  EXPECT_GT(maxNorm(F), 0.0);
+  // Two flipped faces far apart: two.
+  const Face& g = m.faces[3];
+  const Vec3 mid2 = 0.5 * (x[g[1]] + x[g[2]]);
+  x[g[0]] = mid2 + 0.15 * (mid2 - x[g[0]]);
+  ASSERT_EQ(cap.badElements(x).size(), 2u);
+  cap.addForces(x, F);
+  EXPECT_EQ(cap.invertedElements(), 2);
+  // Degenerate: fails as before.
+  auto y = m.vertices;
+  const Face& d = m.faces[33];
+  y[d[0]] = 0.5 * (y[d[1]] + y[d[2]]);
+  EXPECT_THROW(cap.addForces(y, F), ElementError);
+}
+
 TEST(Capsule, DegenerateElementIsReported) {
   const Mesh m = icosphere(3, kA);
   const Capsule cap(m, {ElasticLaw::neoHookean(1.0), 0.0, BendingReference::RestShape, 0.0});

@@ -111,6 +111,46 @@ TEST(MeshMirror, ForcesByHalvesEqualTheWholeMesh) {
   EXPECT_THROW(half.addForces(bad, f), ElementError);
 }
 
+// Counting inverted elements by halves (CapsuleParams::Inversion::Count): a
+// checked element stands for its twin, so a flip off the plane and its mirror
+// image count 2, as on the whole mesh.
+TEST(MeshMirror, InvertedElementsCountAsOnTheWholeMesh) {
+  const Mesh m = onPlane(3);
+  CapsuleParams p;
+  p.law = ElasticLaw::skalak(1e-3, 2e-3);
+  p.inversion = CapsuleParams::Inversion::Count;
+  const Capsule whole(m, p);
+  Capsule half(m, p);
+  half.setMirror(findMirror(m.vertices, m.faces, whole.edges(), 1, kPlane, 1, 1e-9));
+  ASSERT_NE(half.mirror(), nullptr);
+  const auto& mm = *half.mirror();
+  // A kept face with no vertex on the plane, its first vertex moved across
+  // the opposite edge (tangentially: the face flips alone), and the twin
+  // vertex moved to the mirror image.
+  int face = -1;
+  for (int f : mm.faces) {
+    const auto& fc = m.faces[f];
+    bool off = !mm.selfFace(f);
+    for (int k = 0; k < 3; ++k) off = off && mm.vertexTwin[fc[k]] != fc[k] && mm.kept[fc[k]];
+    if (off) {
+      face = f;
+      break;
+    }
+  }
+  ASSERT_GE(face, 0);
+  std::vector<Vec3> x = m.vertices;
+  const auto& fc = m.faces[face];
+  const Vec3 mid = 0.5 * (x[fc[1]] + x[fc[2]]);
+  x[fc[0]] = mid + 0.15 * (mid - x[fc[0]]);
+  mm.symmetrise(x);
+  std::vector<Vec3> fw(x.size(), Vec3::Zero()), fh(x.size(), Vec3::Zero());
+  whole.addForces(x, fw);
+  half.addForces(x, fh);
+  ASSERT_EQ(whole.badElements(x).size(), 2u);
+  EXPECT_EQ(whole.invertedElements(), 2);
+  EXPECT_EQ(half.invertedElements(), 2);
+}
+
 TEST(MeshMirror, SetMirrorRefusesAnotherMesh) {
   const Mesh small = onPlane(2), large = onPlane(3);
   Capsule c(large, CapsuleParams{});

@@ -164,6 +164,42 @@ TEST(CapsuleFlow, StopsWhenAVertexMovesTooFar) {
   }
 }
 
+// An element flipped at the start (a vertex moved across the opposite edge):
+// by default the step fails naming it; a capsule that counts inversions
+// (CapsuleParams::Inversion::Count) steps on and the flow tallies the steps
+// with one, until resetInversions().
+TEST(CapsuleFlow, InvertedElementFailsOrIsTallied) {
+  for (const bool count : {false, true}) {
+    auto cap = sphere(4, {10, 10, 10}, 1e-3);
+    membrane::CapsuleParams p = cap.params();
+    if (count) p.inversion = membrane::CapsuleParams::Inversion::Count;
+    membrane::Capsule c(cap.restMesh(), p);
+    auto& x = c.positions();
+    const auto& f = c.restMesh().faces[100];
+    const membrane::Vec3 mid = 0.5 * (x[f[1]] + x[f[2]]);
+    x[f[0]] = mid + 0.15 * (mid - x[f[0]]);
+    std::vector<membrane::Capsule> caps;
+    caps.push_back(std::move(c));
+    run::CapsuleFlow flow(periodicFluid(20, {0, 0, 0}), std::move(caps), {});
+    if (!count) {
+      try {
+        flow.step();
+        FAIL() << "expected a SimulationFailure";
+      } catch (const run::SimulationFailure& e) {
+        EXPECT_NE(std::string(e.what()).find("capsule 0: element 100 is inverted"), std::string::npos) << e.what();
+      }
+      continue;
+    }
+    EXPECT_EQ(flow.inversions()[0].steps, 0);
+    flow.run(3);
+    EXPECT_EQ(flow.inversions()[0].most, 1);
+    EXPECT_EQ(flow.inversions()[0].steps, 3);  // the flip is far too large to heal in 3 steps
+    flow.resetInversions();
+    EXPECT_EQ(flow.inversions()[0].steps, 0);
+    EXPECT_EQ(flow.inversions()[0].most, 0);
+  }
+}
+
 // Optional wall repulsion: a resting sphere whose lowest vertex is 0.3 above the
 // low z wall (at z = -1/2) carries no elastic force, so without wall repulsion
 // it stays put; with it the wall pushes it up. A vertex behind the wall stops

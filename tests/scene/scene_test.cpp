@@ -290,6 +290,16 @@ TEST(Scene, SymmetryHalvesYAndIsRefusedWhereTheSceneIsNotSymmetric) {
 }  // namespace
 
 namespace {
+// numerics.inverted_elements: "fail" unless asked to count.
+TEST(Scene, InvertedElementsKey) {
+  EXPECT_FALSE(parseScene(kDuct, "duct.toml").count_inverted_elements);
+  EXPECT_TRUE(parseScene(kDuct, "duct.toml", {"numerics.inverted_elements=\"count\""}).count_inverted_elements);
+  EXPECT_FALSE(parseScene(kDuct, "duct.toml", {"numerics.inverted_elements=\"fail\""}).count_inverted_elements);
+  expectRefusal(kDuct, {"numerics.inverted_elements=\"ignore\""}, "numerics.inverted_elements");
+}
+}  // namespace
+
+namespace {
 // Stop when decided (issue 13): the keys are checked like every other.
 TEST(Scene, StopWhenKeys) {
   const Scene s = parseScene(kDuct, "duct.toml", {"run.stop_when=\"lateral_equilibrium\"", "run.stop_window=20.0"});
