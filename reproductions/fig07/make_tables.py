@@ -82,8 +82,13 @@ def main():
                 "run.stop_speed=1e-4", "run.stop_window=200"],
         "a12t": ["numerics.a=12", "numerics.hydrodynamic_radius_correction=0.136",
                  "run.stop_speed=1e-4", "run.stop_window=200"],
+        # La = 1 (session 23): the map's La = 1 rows count inverted elements
+        # instead of failing (../sweep.toml's [tier_rows]); their a = 8 runs
+        # here are the map's own, and a = 12 (5120 faces) is the finer one.
+        "a12c": ["numerics.a=12", "numerics.hydrodynamic_radius_correction=0.136"],
     }
-    faces = {"a8": 1280, "a8ma0.1": 1280, "a12": 5120, "a6": 1280, "a10": 1280, "a12t": 5120}
+    faces = {"a8": 1280, "a8ma0.1": 1280, "a12": 5120, "a6": 1280, "a10": 1280, "a12t": 5120, "a12c": 5120}
+    la1 = ["numerics.inverted_elements=\"count\"", "run.stop_speed=1e-4", "run.stop_window=200"]
     tight = {(10, 3, 0.2, zg) for zg in (-0.5, -0.1, 0.1, 0.5)}
     fine = {(la, 3, 0.2, zg) for la in (10, 100) for zg in (-0.5, -0.1, 0.1, 0.5)}
     coarse = {(10, 3, 0.2, -0.3), (100, 3, 0.2, -0.3), (10, 3, 0.2, 0.3), (100, 3, 0.2, 0.3)}
@@ -101,7 +106,10 @@ def main():
                 continue
             if tag in ("a10", "a12t") and st not in tight:
                 continue
-            conv.append((f"{name}_{tag}", r + [f"capsule.{k}.faces={faces[tag]}" for k in (0, 1)] + sets))
+            if tag == "a12c" and st[0] != 1:
+                continue
+            extra = la1 if st[0] == 1 and tag in ("a8", "a12c") else []
+            conv.append((f"{name}_{tag}", r + [f"capsule.{k}.faces={faces[tag]}" for k in (0, 1)] + sets + extra))
     write("convergence.tsv", conv, "# Fig. 7 convergence check: name, overrides (written by make_tables.py)\n")
 
 
