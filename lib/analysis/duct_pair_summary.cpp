@@ -44,6 +44,23 @@ double maxVolumeDrift(const run::RunRecord& r) {
   return m;
 }
 
+// With numerics.inverted_elements = "count" the series has inverted_max and
+// inverted_step_fraction per output interval: over the run, the most inverted
+// elements at one step (either capsule) and the larger of the two capsules'
+// shares of steps with any (the intervals are equal but for the last). Empty for runs without the columns.
+std::string invertedJson(const run::RunRecord& r) {
+  if (r.capsules.empty() || !r.capsules[0].count("inverted_max")) return "";
+  double most = 0, frac = 0;
+  for (std::size_t k = 0; k < r.capsules.size(); ++k) {
+    for (double v : run::seriesColumn(r, k, "inverted_max")) most = std::max(most, v);
+    const auto& f = run::seriesColumn(r, k, "inverted_step_fraction");
+    double sum = 0;
+    for (std::size_t i = 1; i < f.size(); ++i) sum += f[i];  // row 0 is the start: no interval
+    if (f.size() > 1) frac = std::max(frac, sum / double(f.size() - 1));
+  }
+  return ", \"inverted_elements\": {\"max\": " + jsonNumber(most) + ", \"step_fraction\": " + jsonNumber(frac) + "}";
+}
+
 std::string stabilityJson(PairStability s) { return s == PairStability::None ? "null" : jsonString(name(s)); }
 
 // The paper's statement, our number and whether they agree.
@@ -225,7 +242,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
       << ", \"converge_window_tad\": " << jsonNumber(crit.convergeWindow())
       << ", \"converge_band_a\": " << jsonNumber(crit.converge_band_a)
       << ", \"converge_min_swing_a\": " << jsonNumber(crit.converge_min_swing_a) << "}"
-      << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << "}";
+      << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << invertedJson(r) << "}";
     writePairTimeSeries(r, s, c, crit);
   }
   o << "]";

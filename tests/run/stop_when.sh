@@ -93,6 +93,22 @@ check "pair run stops once scattered" '[ $rc -eq 0 ] && grep -q "stopped once de
 msg=$("$sp" analyse duct-pair --out "$work/pair_summary" "$work/pair" 2>&1); rc=$?
 check "duct-pair analysis agrees: scatter, decided before 30 t_ad" \
   '[ $rc -eq 0 ] && /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))[\"runs\"][0]; sys.exit(not (r[\"type\"]==\"scatter\" and r[\"decided\"] and r[\"t_decided\"] < 29))" "$work/pair_summary/summary.json"'
+# numerics.inverted_elements = "count" (session 23): the same run, whose
+# membranes never invert, gives the same trajectory bit for bit, adds the two
+# count columns (all zero) and the summary reports them; the default run has
+# neither.
+msg=$("$sp" run "$work/pair.toml" --out "$work/pair_count" --no-csv --set 'numerics.inverted_elements="count"' 2>&1 >/dev/null); rc=$?
+check "counting inverted elements: the run stops alike" '[ $rc -eq 0 ] && grep -q "stopped once decided: pair decided: scatter" <<<"$msg"'
+check "counting inverted elements: same x and z bits, zero counts, columns only when asked" \
+  'HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 -c "
+import h5py, numpy as np, sys
+a = h5py.File(sys.argv[1], \"r\")[\"series\"]; b = h5py.File(sys.argv[2], \"r\")[\"series\"]
+ok = all(np.array_equal(a[\"capsule%d/%s\" % (k, c)][:], b[\"capsule%d/%s\" % (k, c)][:]) for k in (0, 1) for c in (\"x\", \"z\"))
+ok = ok and \"inverted_max\" not in a[\"capsule0\"] and all(np.all(b[\"capsule%d/%s\" % (k, c)][:] == 0) for k in (0, 1) for c in (\"inverted_max\", \"inverted_step_fraction\"))
+sys.exit(not ok)" "$work/pair/series.h5" "$work/pair_count/series.h5"'
+msg=$("$sp" analyse duct-pair --out "$work/pair_count_summary" "$work/pair_count" 2>&1); rc=$?
+check "duct-pair analysis reports the counts (zero) only for the counting run" \
+  '[ $rc -eq 0 ] && /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))[\"runs\"][0]; q=json.load(open(sys.argv[2]))[\"runs\"][0]; sys.exit(not (r[\"inverted_elements\"]=={\"max\": 0, \"step_fraction\": 0} and \"inverted_elements\" not in q and r[\"type\"]==q[\"type\"]))" "$work/pair_count_summary/summary.json" "$work/pair_summary/summary.json"'
 rm -f "$work/pair/pair.dat"  # written again by pair-dynamics alone (Figs. 9, 10, 14, 16 plot it)
 msg=$("$sp" analyse pair-dynamics --vary dx0 --out "$work/pair_dyn" "$work/pair" 2>&1); rc=$?
 check "pair-dynamics over the same run: one pair, not stable, no oscillation fitted" \
