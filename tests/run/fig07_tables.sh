@@ -7,7 +7,8 @@
 # session 17), 21 at a = 12 (the eight Fig. 8 starts and those 13), the four
 # La = 10 Fig. 8 starts at a = 10 and a = 12 by the tight criterion, and every
 # finer run has its coarse partner (same start); the
-# pair-dynamics sets A, B, D regenerate and list their pairs and single capsules.
+# pair-dynamics sets A, B, D regenerate and list their pairs and single capsules;
+# the four La = 1 starts also at a = 12 (a12c), counting inverted elements as their a = 8 runs.
 # usage: fig07_tables.sh softpair repository-root
 set -u
 sp="$1"; root="$2"
@@ -32,6 +33,11 @@ partner() { local miss=0 n; for n in $(grep "$1\$" <<<"$conv"); do
   grep -qx "${n%$1}$2" <<<"$conv" || { echo "  no partner for $n"; miss=1; }; done; return $miss; }
 check "every a = 12 run has its a = 8 partner, every tight a = 12 its a = 10" \
   'partner _a12 _a8 && partner _a12t _a10'
+# Session 23: the four La = 1 starts at a = 12 (inverted elements counted, as
+# their a = 8 runs, which are the map rows' overrides).
+check "four La = 1 a = 12 runs, each with its a = 8 partner, both counting inverted elements" \
+  '[ "$(grep -c "_a12c$" <<<"$conv")" = 4 ] && partner _a12c _a8 &&
+   [ "$(grep "^la1_.*_a\(8\|12c\)	" "$root/reproductions/fig07/convergence.tsv" | grep -c "inverted_elements=\"count\"")" = 8 ]'
 # The pair-dynamics sets (issue 17): ../fig09/make_tables.py writes sets A, B, D.
 mkdir -p "$work/sets/fig09" "$work/sets/fig16" "$work/sets/fig11"
 cp "$root/reproductions/fig09/make_tables.py" "$work/sets/fig09/"
