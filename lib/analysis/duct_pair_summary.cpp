@@ -47,7 +47,8 @@ double maxVolumeDrift(const run::RunRecord& r) {
 // With numerics.inverted_elements = "count" the series has inverted_max and
 // inverted_step_fraction per output interval: over the run, the most inverted
 // elements at one step (either capsule) and the larger of the two capsules'
-// shares of steps with any (the intervals are equal but for the last). Empty for runs without the columns.
+// shares of steps with any (the intervals are equal but for the last).
+// Empty for runs without the columns.
 std::string invertedJson(const run::RunRecord& r) {
   if (r.capsules.empty() || !r.capsules[0].count("inverted_max")) return "";
   double most = 0, frac = 0;
