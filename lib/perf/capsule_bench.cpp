@@ -35,18 +35,16 @@ CapsuleBenchResult runCapsuleBench(const CapsuleBenchConfig& cfg) {
   // The duct's steady flow, as a run starts from it (run/scene_run.cpp):
   // U_max = Re_c nu / h (h = nz/2), the force that drives it and the series
   // profile, centred on the whole box's axis (the half box's y = -1/2).
-  const double h = 0.5 * nz, w = 0.5 * ny, bs = std::min(h, w), bl = std::max(h, w);
+  const double h = 0.5 * nz, w = 0.5 * ny;
   const double u_max = cfg.re_c * fp.viscosity() / h;
-  const double g = u_max / analysis::rectangularDuctVelocity(0, 0, bs, bl, 1.0, fp.viscosity());
+  const double g = u_max / analysis::ductVelocityYZ(0, 0, w, h, 1.0, fp.viscosity());
   fp.body_force = {g, 0, 0};
   const double zc = 0.5 * (nz - 1);
   auto fluid = lattice::Fluid::create(box, fp);
   fluid->initialise([&](long, long y, long z, double& rho, lattice::Vec3& u) {
     const double sy = double(y) - yc, sz = double(z) - zc;
     rho = 1;
-    u = {h <= w ? analysis::rectangularDuctVelocity(sz, sy, bs, bl, g, fp.viscosity())
-                : analysis::rectangularDuctVelocity(sy, sz, bs, bl, g, fp.viscosity()),
-         0, 0};
+    u = {analysis::ductVelocityYZ(sy, sz, w, h, g, fp.viscosity()), 0, 0};
   });
   membrane::CapsuleParams cp;
   // The duct pairs' capsule (paper §4.1): La = kappa_s a / (rho nu^2) = 10,

@@ -118,12 +118,10 @@ RunSummary runScene(const scene::Scene& s, const scene::Derived& d, const std::s
     });
   } else {
     const double h = 0.5 * d.nodes[2], w = 0.5 * d.nodes[1];
-    const double bs = std::min(h, w), bl = std::max(h, w);
     fluid->initialise([&](long, long y, long z, double& rho, lattice::Vec3& u) {
       rho = 1;
       const double sz = z - cz, sy = y - cy;  // start from the steady duct flow
-      const double ux = h <= w ? analysis::rectangularDuctVelocity(sz, sy, bs, bl, d.body_force, d.nu)
-                               : analysis::rectangularDuctVelocity(sy, sz, bs, bl, d.body_force, d.nu);
+      const double ux = analysis::ductVelocityYZ(sy, sz, w, h, d.body_force, d.nu);
       u = {ux, 0, 0};
     });
   }
