@@ -235,14 +235,16 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
         << ", \"converge_gamma_err\": " << jsonNumber(c.converge_gamma_err)
         << ", \"converge_span_tad\": " << jsonNumber(c.converge_span);
     o << ", \"tail_dx_a\": {\"mean\": " << jsonNumber(c.tail_dx_mean_a) << ", \"min\": " << jsonNumber(c.tail_dx_min_a)
-      << ", \"max\": " << jsonNumber(c.tail_dx_max_a) << ", \"slope_per_tad\": " << jsonNumber(c.tail_dx_slope) << "}"
-      << ", \"criteria\": {\"scatter_distance_a\": " << jsonNumber(crit.scatter_distance_a)
+      << ", \"max\": " << jsonNumber(c.tail_dx_max_a) << ", \"slope_per_tad\": " << jsonNumber(c.tail_dx_slope) << "}";
+    if (c.tail_z_range_h > 0) o << ", \"tail_z_range_h\": " << jsonNumber(c.tail_z_range_h);
+    o << ", \"criteria\": {\"scatter_distance_a\": " << jsonNumber(crit.scatter_distance_a)
       << ", \"swap_margin_h\": " << jsonNumber(crit.swap_margin_h) << ", \"pass_margin_a\": " << jsonNumber(crit.pass_margin_a)
       << ", \"settle_window_tad\": " << jsonNumber(crit.settle_window)
       << ", \"settle_speed_a_per_tad\": " << jsonNumber(crit.settle_speed_a)
       << ", \"converge_window_tad\": " << jsonNumber(crit.convergeWindow())
       << ", \"converge_band_a\": " << jsonNumber(crit.converge_band_a)
-      << ", \"converge_min_swing_a\": " << jsonNumber(crit.converge_min_swing_a) << "}"
+      << ", \"converge_min_swing_a\": " << jsonNumber(crit.converge_min_swing_a)
+      << ", \"partial_lateral_band_h\": " << jsonNumber(crit.partial_lateral_band_h) << "}"
       << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << invertedJson(r) << "}";
     writePairTimeSeries(r, s, c, crit);
   }
@@ -295,10 +297,12 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
       o << (j ? ", " : "") << "{\"a\": " << jsonNumber(c.a[j]) << ", \"mach\": " << jsonNumber(c.mach[j]) << ", \"name\": " << jsonString(c.names[j])
         << ", \"type\": " << jsonString(name(c.type[j])) << ", \"stability\": " << stabilityJson(c.stability[j]) << "}";
     o << "], \"type_kept\": " << jsonBool(c.type_kept) << ", \"stability_kept\": " << jsonBool(c.stability_kept)
-      << ", \"has_finer\": " << jsonBool(c.has_finer) << ", \"type_kept_from_map\": " << jsonBool(c.type_kept_from_map) << "}";
+      << ", \"has_finer\": " << jsonBool(c.has_finer) << ", \"judged\": " << jsonBool(c.judged)
+      << ", \"type_kept_from_map\": " << jsonBool(c.type_kept_from_map) << "}";
   }
   o << "], \"convergence_kept_type\": " << st.kept_type << ", \"convergence_kept_stability\": " << st.kept_stability
-    << ", \"convergence_with_finer\": " << st.with_finer << ", \"convergence_kept_type_from_map\": " << st.kept_type_from_map;
+    << ", \"convergence_with_finer\": " << st.with_finer << ", \"convergence_kept_type_from_map\": " << st.kept_type_from_map
+    << ", \"convergence_undecided_finer\": " << st.undecided_finer;
 
   // The paper's statements (§4.2), each with our number at the map resolution.
   auto cell = [&](double la, double dx0) -> const PairMapCell* {

@@ -126,14 +126,18 @@ PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes)
       c.type_kept = c.type_kept && o->c.type == finest->c.type;
       c.stability_kept = c.stability_kept && o->c.stability == finest->c.stability;
       const long long at = key(o->a), map = key(s.mapA(o->la));
-      if (at >= map) c.type_kept_from_map = c.type_kept_from_map && o->c.type == finest->c.type;
+      if (at >= map) {
+        c.type_kept_from_map = c.type_kept_from_map && o->c.type == finest->c.type;
+        c.judged = c.judged && o->c.decided;
+      }
       // Finer than the map: a larger a, or the map's a at a lower Mach number
       // (by_a lists one a's runs from the highest Mach down: the first is the tier's).
       if (at == map) c.has_finer = c.has_finer || seen_map, seen_map = true;
       if (at > map) c.has_finer = true;
     }
-    c.type_kept_from_map = c.type_kept_from_map && c.has_finer;
-    s.with_finer += c.has_finer;
+    c.type_kept_from_map = c.type_kept_from_map && c.has_finer && c.judged;
+    s.undecided_finer += c.has_finer && !c.judged;
+    s.with_finer += c.has_finer && c.judged;
     s.kept_type_from_map += c.type_kept_from_map;
     s.kept_type += c.type_kept;
     s.kept_stability += c.stability_kept;

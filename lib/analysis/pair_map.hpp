@@ -68,6 +68,12 @@ struct PairConvergence {
   // coarser runs chart where the method fails). False without a finer run.
   bool type_kept_from_map = true;
   bool has_finer = false;
+  // Every run at the map's resolution and finer is decided: a finer run still
+  // undecided at its bound (a pair still separating or migrating laterally,
+  // PairClass::reason) has no type to keep or lose, so a start with one is
+  // not judged: left out of with_finer and kept_type_from_map, counted in
+  // PairMapStatements::undecided_finer.
+  bool judged = true;
 };
 
 struct PairMapStatements {
@@ -108,7 +114,8 @@ struct PairMapStatements {
   std::map<long long, double> map_a_by_la;  // key: llround(La * 1e6)
   double mapA(double la) const;
   int kept_type = 0, kept_stability = 0; // of the convergence starts
-  int with_finer = 0, kept_type_from_map = 0;  // starts with a run finer than the map's; of them, type kept
+  int with_finer = 0, kept_type_from_map = 0;  // judged starts with a run finer than the map's; of them, type kept
+  int undecided_finer = 0;                      // starts with a finer run not judged (PairConvergence::judged)
 };
 
 PairMapStatements summarisePairMap(const std::vector<DuctPairOutcome>& outcomes);

@@ -13,9 +13,9 @@ namespace {
 void need(bool ok, const char* field, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("pair criteria: ") + field + " " + what);
 }
-std::string fmt(const char* f, double a, double b = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, a, b);
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[240];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
   return buf;
 }
 }  // namespace
@@ -35,6 +35,8 @@ void PairCriteria::validate() const {
   need(converge_window_max_factor >= 1 && std::isfinite(converge_window_max_factor), "converge_window_max_factor", "must be >= 1");
   need(converge_min_swing_a > 0 && std::isfinite(converge_min_swing_a), "converge_min_swing_a", "must be > 0");
   need(converge_band_a >= 0 && std::isfinite(converge_band_a), "converge_band_a", "must be >= 0");
+  need(partial_lateral_band_h > 0 && std::isfinite(partial_lateral_band_h), "partial_lateral_band_h",
+       "must be > 0 (units of h)");
 }
 
 const char* name(PairType t) {
@@ -298,8 +300,29 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
                                 r.tail_dx_min_a, r.tail_dx_max_a);
     return r;
   }
+  if (convergingAtEnd(s, dx, c, r)) {
+    r.type = capture;
+    return r;
+  }
+  // Partially stable means laterally stable (PairCriteria::partial_lateral_band_h).
+  {
+    double lead_lo = INFINITY, lead_hi = -INFINITY, lag_lo = INFINITY, lag_hi = -INFINITY;
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.t[i] >= s.t.back() - c.convergeWindow()) {
+        lead_lo = std::min(lead_lo, s.z_lead_h[i]), lead_hi = std::max(lead_hi, s.z_lead_h[i]);
+        lag_lo = std::min(lag_lo, s.z_lag_h[i]), lag_hi = std::max(lag_hi, s.z_lag_h[i]);
+      }
+    r.tail_z_range_h = std::max(lead_hi - lead_lo, lag_hi - lag_lo);
+  }
+  if (r.tail_z_range_h > c.partial_lateral_band_h) {
+    r.decided = false;
+    r.t_decided = 0;
+    r.reason = fmt("bounded but still migrating laterally at the end: z moved by %.3g h over the last %.4g t_ad "
+                   "(|dx| in [%.4g, %.4g] a)",
+                   r.tail_z_range_h, c.convergeWindow(), r.tail_dx_min_a, r.tail_dx_max_a);
+    return r;
+  }
   r.type = capture;
-  if (convergingAtEnd(s, dx, c, r)) return r;
   r.stability = PairStability::PartiallyStable;
   r.reason = fmt("bounded, not settled at the end: |dx| in [%.4g, %.4g] a over the last window", r.tail_dx_min_a,
                  r.tail_dx_max_a);

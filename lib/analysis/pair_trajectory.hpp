@@ -74,6 +74,18 @@ struct PairCriteria {
   double converge_window_max_factor = 3;
   double converge_min_swing_a = 0.005;
   double converge_band_a = 0.005;
+  // Partially stable pairs are stable laterally, not axially (paper §5, item
+  // 2): a bounded pair neither settled nor converging at its maximum length
+  // is partially stable only if both z stay within this band (units of h)
+  // over the last convergeWindow(); one still migrating laterally is
+  // undecided (it may yet settle, swap or scatter). The La = 100 map start
+  // with both capsules on the centreline, an unstable equilibrium there,
+  // leaves it on round-off only after 1200-1600 t_ad: at a 2000 t_ad bound
+  // its z had moved by 0.24h over the last 500 t_ad (run to 4000 t_ad, it
+  // settles as a stable pair), where the La = 10 map's 33 partially stable
+  // pairs move by at most 0.017h (fig07 README, session 24). The band is the
+  // swap margin, the classifier's lateral resolution.
+  double partial_lateral_band_h = 0.05;
   void validate() const;          // throws std::invalid_argument naming the field
 };
 
@@ -107,6 +119,9 @@ struct PairClass {
   // trend, to say how far a pair is from settled or how widely a partially
   // stable one wanders.
   double tail_dx_mean_a = 0, tail_dx_min_a = 0, tail_dx_max_a = 0, tail_dx_slope = 0;  // a; a per t_ad
+  // The larger of z_lead's and z_lag's range (max - min, units of h) over the
+  // last convergeWindow() (the whole series if shorter); set at the end only.
+  double tail_z_range_h = 0;
   // Stable because converging at the end (not settled by the speed rule):
   // the fit's damping rate (per t_ad) and its standard error; dx_eq_a is
   // then the fitted constant, z_*_eq_h the last window's means.
@@ -123,7 +138,9 @@ struct PairClass {
 // capture, partially stable unless settled or converging (a pair settled, bounded or
 // still separating beyond the interaction range is a scatter, frozen_apart); its type
 // stays Undecided only when the axial distance is still growing to a new maximum
-// over the last window within the interaction range (it may yet scatter), or the
+// over the last window within the interaction range (it may yet scatter), when a
+// pair neither settled nor converging still migrates laterally (z beyond
+// partial_lateral_band_h over the last convergence window), or when the
 // series is shorter than one window.
 // Throws std::invalid_argument on series of unequal length, fewer than 2
 // samples, time not increasing, or a start that is not leading first.

@@ -191,6 +191,21 @@ TEST(PairMap, ComparesTheSameStartAcrossResolutions) {
   ASSERT_EQ(t.convergence.size(), 1u);
   EXPECT_FALSE(t.convergence[0].type_kept);
   EXPECT_TRUE(t.convergence[0].type_kept_from_map);
+  // a finer run still undecided at its bound (fig07's La = 100 (0.3h, +0.1h)
+  // at a = 12, still migrating laterally at 1000 t_ad): its start is not
+  // judged, neither kept nor lost, and counted apart
+  auto u = syntheticMap();
+  u.push_back(outcome(100, 3, 0.2, -0.4, PairType::Undecided, PairStability::None, 8));
+  u.push_back(outcome(1, 3, 0.2, -0.4, PairType::Capture, PairStability::Stable, 8));
+  const auto q = summarisePairMap(u);
+  ASSERT_EQ(q.convergence.size(), 2u);
+  EXPECT_EQ(q.with_finer, 1);
+  EXPECT_EQ(q.kept_type_from_map, 1);
+  EXPECT_EQ(q.undecided_finer, 1);
+  int judged = 0;
+  for (const auto& c : q.convergence) judged += c.judged;
+  EXPECT_EQ(judged, 1);
+  EXPECT_EQ(s.undecided_finer, 0);
 }
 
 TEST(PairMap, FailedRunsAreCountedApart) {

@@ -305,6 +305,45 @@ TEST(PairTrajectory, BoundedButNotConvergingStaysPartiallyStable) {
   }
 }
 
+TEST(PairTrajectory, StillMigratingLaterallyAtTheEndIsUndecided) {
+  // The La = 100 map start with both capsules on the centreline (fig07
+  // README, session 24): the pair rings about 2.95a and leaves the unstable
+  // centreline late, z_lead -> +0.29h and z_lag -> -0.29h around 1700 t_ad,
+  // when its 2000 t_ad bound comes. Bounded, not settled, not converging, but
+  // its lateral positions still move: undecided, not partially stable.
+  auto ring = [](double t) { return 2.95 + 0.15 * std::sin(2 * kPi * t / 140); };
+  auto leave = [](double t) { return step(t, 1700, 60, 0.0, 0.29); };
+  const auto s = pair(ring, leave, [&](double t) { return -leave(t); }, 2000, 2.0);
+  const auto r = classifyPair(s, criteria(), true);
+  EXPECT_EQ(r.type, PairType::Undecided) << r.reason;
+  EXPECT_EQ(r.stability, PairStability::None);
+  EXPECT_FALSE(r.decided);
+  EXPECT_NEAR(r.tail_z_range_h, 0.29, 0.01);  // over the last 500 t_ad: the whole departure
+  EXPECT_NE(r.reason.find("migrating laterally"), std::string::npos) << r.reason;
+  // The same ring with the capsules laterally still, up to a wobble of the
+  // La = 10 map's partially stable pairs (0.017h), or a drift inside the band
+  // (0.04h over the window): partially stable; a drift of 0.06h is not.
+  for (double dz : {0.017, 0.04, 0.06}) {
+    auto z = [&](double t) { return 0.01 + dz * std::max(0.0, t - 1500) / 500; };
+    const auto d = pair(ring, z, [&](double t) { return -z(t); }, 2000, 2.0);
+    const auto q = classifyPair(d, criteria(), true);
+    EXPECT_NEAR(q.tail_z_range_h, dz, 1e-9) << dz;
+    if (dz < 0.05) {
+      EXPECT_EQ(q.type, PairType::Capture) << dz << ": " << q.reason;
+      EXPECT_EQ(q.stability, PairStability::PartiallyStable) << dz;
+      EXPECT_TRUE(q.decided);
+    } else {
+      EXPECT_EQ(q.type, PairType::Undecided) << dz << ": " << q.reason;
+      EXPECT_FALSE(q.decided);
+    }
+  }
+  // A running simulation is not judged by it (only the end is).
+  EXPECT_FALSE(classifyPair(s, criteria(), false).decided);
+  PairCriteria bad = criteria();
+  bad.partial_lateral_band_h = 0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
 TEST(PairTrajectory, UndecidedWhileStillSeparatingOrTooShort) {
   // Slowly separating within the interaction range (2h = 5a; 0.0015 a per
   // t_ad, 4.5a at t = 1000): it may scatter yet.
