@@ -120,7 +120,9 @@ struct PairClass {
   // stable one wanders.
   double tail_dx_mean_a = 0, tail_dx_min_a = 0, tail_dx_max_a = 0, tail_dx_slope = 0;  // a; a per t_ad
   // The larger of z_lead's and z_lag's range (max - min, units of h) over the
-  // last convergeWindow() (the whole series if shorter); set at the end only.
+  // last convergeWindow() (the whole series if shorter); set only at the end,
+  // for a pair within reach neither settled nor converging (partially stable
+  // or, beyond partial_lateral_band_h, undecided); 0 otherwise.
   double tail_z_range_h = 0;
   // Stable because converging at the end (not settled by the speed rule):
   // the fit's damping rate (per t_ad) and its standard error; dx_eq_a is
