@@ -73,6 +73,15 @@ bool passed_any(const PairSeries& s, double offset, const PairCriteria& c) {
   return false;
 }
 
+// max - min of value(i) over the outputs from t_from on (the last window).
+template <class F>
+double rangeFrom(const PairSeries& s, double t_from, F value) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < s.t.size(); ++i)
+    if (s.t[i] >= t_from) lo = std::min(lo, value(i)), hi = std::max(hi, value(i));
+  return hi - lo;
+}
+
 // The paper's stable pairs converge (Table 3): a pair still ringing at its
 // maximum length, |dx| oscillating about a constant with a decaying
 // amplitude, is stable though the speed rule has not yet called it settled
@@ -98,15 +107,9 @@ bool convergingAtEnd(const PairSeries& s, const std::vector<double>& dx, const P
     r.z_lead_eq_h = sl / m;
     r.z_lag_eq_h = sg / m;
   };
-  auto band = [&](auto value) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (std::size_t i = 0; i < s.t.size(); ++i)
-      if (s.t[i] >= t_from) lo = std::min(lo, value(i)), hi = std::max(hi, value(i));
-    return hi - lo;
-  };
-  const double band_dx = band([&](std::size_t i) { return std::fabs(dx[i]); });
-  const double band_z = std::max(band([&](std::size_t i) { return c.h_over_a * s.z_lead_h[i]; }),
-                                 band([&](std::size_t i) { return c.h_over_a * s.z_lag_h[i]; }));
+  const double band_dx = rangeFrom(s, t_from, [&](std::size_t i) { return std::fabs(dx[i]); });
+  const double band_z = std::max(rangeFrom(s, t_from, [&](std::size_t i) { return c.h_over_a * s.z_lead_h[i]; }),
+                                 rangeFrom(s, t_from, [&](std::size_t i) { return c.h_over_a * s.z_lag_h[i]; }));
   char buf[240];
   if (std::max(band_dx, band_z) <= c.converge_band_a) {
     accept(r.tail_dx_mean_a);  // the last settle window's mean |dx|
@@ -305,15 +308,9 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
     return r;
   }
   // Partially stable means laterally stable (PairCriteria::partial_lateral_band_h).
-  {
-    double lead_lo = INFINITY, lead_hi = -INFINITY, lag_lo = INFINITY, lag_hi = -INFINITY;
-    for (std::size_t i = 0; i < n; ++i)
-      if (s.t[i] >= s.t.back() - c.convergeWindow()) {
-        lead_lo = std::min(lead_lo, s.z_lead_h[i]), lead_hi = std::max(lead_hi, s.z_lead_h[i]);
-        lag_lo = std::min(lag_lo, s.z_lag_h[i]), lag_hi = std::max(lag_hi, s.z_lag_h[i]);
-      }
-    r.tail_z_range_h = std::max(lead_hi - lead_lo, lag_hi - lag_lo);
-  }
+  const double t_window = s.t.back() - c.convergeWindow();
+  r.tail_z_range_h = std::max(rangeFrom(s, t_window, [&](std::size_t i) { return s.z_lead_h[i]; }),
+                              rangeFrom(s, t_window, [&](std::size_t i) { return s.z_lag_h[i]; }));
   if (r.tail_z_range_h > c.partial_lateral_band_h) {
     r.decided = false;
     r.t_decided = 0;
