@@ -2,12 +2,12 @@
 # A figure's sweep on a real Slurm cluster (issue 18): starts a one-node
 # cluster on this machine (Debian's munge, slurmctld and slurmd, installed by
 # `make deps`; root), submits two runs of Fig. 4's smoke tier through
-# `make fig4 SCHEDULER=slurm` with a one-minute time limit, and checks that
+# `make fig4 SCHEDULER=slurm` with a two-minute time limit, and checks that
 #   - every run finishes, each task requeued at least once: Slurm's warning
 #     before the limit makes softpair checkpoint, the task requeues and resumes;
 #   - the series equal a local sweep's bit for bit;
 #   - `make fig4` afterwards runs nothing.
-# usage: slurm.sh SOURCE_DIR BUILD_DIR. About 5 minutes.
+# usage: slurm.sh SOURCE_DIR BUILD_DIR. About 6 minutes.
 set -u
 src=$(cd "$1" && pwd)
 build=$(cd "$2" && pwd)
@@ -86,16 +86,21 @@ t0=$(date +%s)
 check "local sweep of the two runs" '[ $? -eq 0 ]'
 local_s=$(($(date +%s) - t0))
 
-# One minute, warned 58 s before: slurmctld looks at time limits every 30 s,
-# so the warning comes 2-32 s into each try, before a run of the smoke tier
-# (about a minute on one thread) ends.
+# Two minutes, warned 40 s before. When the warning comes is Slurm's: it
+# checks time limits every 30 s and sends the signal once a check finds the
+# warning due within the next 30 s (measured on Debian's 22.05 in session 26:
+# --time=1 --signal=@58 was warned at the first check after the start, 0-30 s
+# in, and a task restarting just before a check got ~1 s per try and never
+# finished); sbatch(1) allows "up to 60 seconds earlier than specified". So
+# each try here computes at least 20 s (documented; 50 s measured) and is warned
+# within 80 s, before a run of the smoke tier (about 2.3 min on one core) ends.
 make -s -C "$src" fig4 BUILD="$build" SCHEDULER=slurm RES=smoke OUT="$work/slurm" ONLY="$rows" \
-  SLURM_TIME=1 SLURM_SIGNAL=58 THREADS=1 > "$work/submit.out" 2> "$work/submit.err"
+  SLURM_TIME=2 SLURM_SIGNAL=40 THREADS=1 > "$work/submit.out" 2> "$work/submit.err"
 check "make fig4 SCHEDULER=slurm submits" '[ $? -eq 0 ] && grep -q "submitted 2 runs as Slurm job array" "$work/submit.err"'
 job=$(tail -n 1 "$work/submit.out")
 check "sbatch returned a job id" '[[ "$job" =~ ^[0-9]+$ ]]'
 check "the batch script sets the limit, the warning and requeue" \
-  'grep -q "^#SBATCH --time=1$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --signal=B:USR1@58$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --requeue$" "$work"/slurm/slurm/array-*.sh'
+  'grep -q "^#SBATCH --time=2$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --signal=B:USR1@40$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --requeue$" "$work"/slurm/slurm/array-*.sh'
 for _ in $(seq 1 900); do [ -z "$(squeue -h -j "$job" 2> /dev/null)" ] && break; sleep 1; done
 slurm_s=$(($(date +%s) - t0 - local_s))
 check "the job array ended within 15 minutes" '[ -z "$(squeue -h -j "$job")" ]'
@@ -108,6 +113,14 @@ done
 logs=$(ls "$work"/slurm/slurm/"${job}"_*.log 2> /dev/null)
 check "each task was warned, checkpointed and requeued, then resumed" \
   '[ "$(grep -l "requeued" $logs | wc -l)" = 2 ] && [ "$(grep -l "restart [1-9]" $logs | wc -l)" = 2 ]'
+# Seconds each warned try ran: its start to its requeue (the task log's stamps).
+tries=$(for l in $logs; do
+  awk '/: restart [0-9]+,/ { s = $(NF - 2) } /requeued/ { print s, $NF }' "$l"
+done | while read -r a b; do echo $(($(date -d "$b" +%s) - $(date -d "$a" +%s))); done | tr '\n' ' ')
+echo "warned tries ran: ${tries}s"
+short=0
+for t in $tries; do [ "$t" -ge 20 ] || short=1; done
+check "every warned try ran at least 20 s (the limit less the warning less sbatch(1)'s 60 s)" '[ -n "$tries" ] && [ $short = 0 ]'
 resumed=1
 for r in ${rows//,/ }; do grep -q "interrupted at step" "$work/slurm/$r/log.txt" || resumed=0; done
 check "the resumed runs resumed from their checkpoints" '[ $resumed = 1 ]'
