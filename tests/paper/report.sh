@@ -10,7 +10,7 @@ gen="$src/paper/make_report.py"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 
 mkdir -p "$work/r/data/results/figX/t/run1" "$work/r/reproductions/figX" "$work/r/paper"
 echo "# figX" > "$work/r/reproductions/figX/README.md"

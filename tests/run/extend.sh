@@ -31,8 +31,7 @@ advection_times = 12
 output_every = 0.25
 TOML
 fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
-attr() { h5dump -a "$2" "$1/series.h5" 2>/dev/null | sed -n 's/^ *(0): //p' | tr -d '"'; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 rows() { [ -f "$1/capsule0.csv" ] && wc -l < "$1/capsule0.csv" || echo 0; }
 # the series datasets, and the CSV below its header (which names the scene file)
 same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && cmp -s <(tail -n +2 "$1/capsule0.csv") <(tail -n +2 "$2/capsule0.csv"); }

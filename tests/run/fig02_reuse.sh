@@ -9,7 +9,7 @@ sp="$1"; root="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 committed="$root/data/results/fig02/default"
 cp -r "$committed" "$work/default"
 rm -f "$work/default/summary.json" "$work"/default/*/trajectory.dat "$work"/default/*/lateral.dat

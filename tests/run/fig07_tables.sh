@@ -15,7 +15,7 @@ sp="$1"; root="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 (cd "$work" && /usr/bin/python3 "$root/reproductions/fig07/make_tables.py") || fail=1
 check "runs.tsv regenerates byte for byte" 'cmp "$work/runs.tsv" "$root/reproductions/fig07/runs.tsv"'
 check "convergence.tsv regenerates byte for byte" 'cmp "$work/convergence.tsv" "$root/reproductions/fig07/convergence.tsv"'

@@ -29,9 +29,8 @@ output_every = 0.05
 snapshot_every = 1.0
 mesh_every = 0.25
 TOML
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && h5diff -q "$1/series.h5" "$2/series.h5" /meshes && h5diff -q "$1/fields.h5" "$2/fields.h5" && cmp -s "$1/capsule0.csv" "$2/capsule0.csv" && cmp -s "$1/fields.xmf" "$2/fields.xmf"; }
-attr() { h5dump -a "$2" "$1/series.h5" 2>/dev/null | sed -n 's/^ *(0): //p' | tr -d '"'; }
 rows_h5() { h5dump -H -d /series/capsule0/step "$1/series.h5" 2>/dev/null | sed -n 's/.*SIMPLE { ( \([0-9]*\) ).*/\1/p'; }
 wait_rows() { for _ in $(seq 1 600); do [ -f "$1/capsule0.csv" ] && [ "$(wc -l < "$1/capsule0.csv")" -ge "$2" ] && return 0; sleep 0.05; done; return 1; }
 

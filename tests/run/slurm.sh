@@ -13,7 +13,7 @@ src=$(cd "$1" && pwd)
 build=$(cd "$2" && pwd)
 sp="$build/softpair"
 fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 for exe in munged slurmctld slurmd sbatch squeue scontrol; do
   command -v "$exe" > /dev/null || { echo "FAIL: $exe not found: run 'make deps' (Debian: munge slurmctld slurmd slurm-client)"; exit 1; }
 done
@@ -105,7 +105,6 @@ for _ in $(seq 1 900); do [ -z "$(squeue -h -j "$job" 2> /dev/null)" ] && break;
 slurm_s=$(($(date +%s) - t0 - local_s))
 check "the job array ended within 15 minutes" '[ -z "$(squeue -h -j "$job")" ]'
 
-attr() { h5dump -a "$2" "$1/series.h5" 2> /dev/null | sed -n 's/^ *(0): //p' | tr -d '"'; }
 for r in ${rows//,/ }; do
   check "$r finished on the cluster" '[ "$(attr "$work/slurm/$r" status)" = finished ]'
   check "$r: the series equal the local run's bit for bit" 'h5diff -q "$work/local/$r/series.h5" "$work/slurm/$r/series.h5" /series'

@@ -30,7 +30,7 @@ advection_times = 12
 output_every = 0.5
 TOML
 fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 "$sp" run "$work/duct.toml" --out "$work/full" > /dev/null 2>&1 || { echo "FAIL: unstopped run"; exit 1; }
 msg=$("$sp" run "$work/duct.toml" --out "$work/stop" --set 'run.stop_when="lateral_equilibrium"' \
       --set run.stop_window=5.0 --set run.stop_speed=0.01 2>&1 >/dev/null); rc=$?

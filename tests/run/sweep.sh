@@ -11,8 +11,7 @@ sp="$1"
 work=$(mktemp -d)
 trap '[ -n "$KEEP" ] || rm -rf "$work"' EXIT
 fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
-attr() { h5dump -a "$2" "$1/series.h5" 2>/dev/null | sed -n 's/^ *(0): //p' | tr -d '"'; }
+. "$(dirname "$0")/../common.sh"  # check, attr
 state() { /usr/bin/python3 -c 'import json, sys; print(" ".join(r["name"] + "=" + r["state"] for r in json.load(open(sys.argv[1]))["runs"]))' "$1/sweep_status.json"; }
 md5s() { (cd "$1" && md5sum */series.h5); }
 
