@@ -247,20 +247,23 @@ std::map<std::string, std::vector<double>> readSeries(const Hdf5File& file, cons
   return out;
 }
 
-std::vector<std::string> seriesNames(const Hdf5File& file) {
+std::vector<std::string> groupMembers(const Hdf5File& file, const std::string& group) {
   std::vector<std::string> names;
-  if (H5Lexists(file.handle(), "/series", H5P_DEFAULT) <= 0) return names;
-  hid_t g = H5Gopen2(file.handle(), "/series", H5P_DEFAULT);
+  if (H5Lexists(file.handle(), group.c_str(), H5P_DEFAULT) <= 0) return names;
+  hid_t g = H5Gopen2(file.handle(), group.c_str(), H5P_DEFAULT);
   H5G_info_t info;
   H5Gget_info(g, &info);
   for (hsize_t k = 0; k < info.nlinks; ++k) {
-    char buf[256];
-    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
-    names.push_back(buf);
+    const ssize_t n = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    std::string name(n > 0 ? std::size_t(n) : 0, '\0');
+    if (n > 0) H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), std::size_t(n) + 1, H5P_DEFAULT);
+    names.push_back(std::move(name));
   }
   H5Gclose(g);
   return names;
 }
+
+std::vector<std::string> seriesNames(const Hdf5File& file) { return groupMembers(file, "/series"); }
 
 namespace {
 hid_t extendable(hid_t g, const char* name, hid_t type, int rank, const hsize_t* dims0, const hsize_t* maxd,

@@ -100,6 +100,8 @@ bool hasMeshSeries(const Hdf5File& file, const std::string& name);
 
 // All columns of /series/<name>.
 std::map<std::string, std::vector<double>> readSeries(const Hdf5File& file, const std::string& name);
+// The names of the links in a group of the file, in name order (empty if the group is absent).
+std::vector<std::string> groupMembers(const Hdf5File& file, const std::string& group);
 std::vector<std::string> seriesNames(const Hdf5File& file);
 
 }  // namespace softpair::io

@@ -51,12 +51,7 @@ SnapshotWriter::SnapshotWriter(const std::string& dir, const std::array<long, 3>
     // Snapshots already on disk (the XDMF lists them again); their vertex
     // counts equal the rest mesh's.
     hid_t g = H5Gopen2(file_.handle(), "/snapshots", H5P_DEFAULT);
-    H5G_info_t info;
-    H5Gget_info(g, &info);
-    for (hsize_t k = 0; k < info.nlinks; ++k) {
-      char buf[128];
-      H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
-      const std::string name = buf;
+    for (const std::string& name : groupMembers(file_, "/snapshots")) {
       if (name.rfind("step_", 0) != 0) continue;
       double t = 0;
       hid_t d = H5Dopen2(g, (name + "/time").c_str(), H5P_DEFAULT);

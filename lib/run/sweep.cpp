@@ -185,7 +185,7 @@ void readTable(const Reader& r, const std::string& path, std::vector<SweepRow>& 
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, '\t');)
       if (!x.empty()) f.push_back(x);
-    SweepRow row{f.at(0), {f.begin() + 1, f.end()}};
+    SweepRow row{f.at(0), {f.begin() + 1, f.end()}, {}, {}};
     checkName(r, "table (" + path + " line " + std::to_string(line_no) + ")", row.name);
     rows.push_back(std::move(row));
   }
@@ -255,7 +255,7 @@ SweepSpec loadSweep(const std::string& path) {
     for (const auto& row : rows->second.as_array()) {
       auto f = r.strings(row, "rows");
       if (f.empty()) r.bad("rows", "a row needs at least its name");
-      s.rows.push_back({f.front(), {f.begin() + 1, f.end()}});
+      s.rows.push_back({f.front(), {f.begin() + 1, f.end()}, {}, {}});
     }
   }
   if (const std::string table = r.str(t, "", "table", false); !table.empty()) readTable(r, rel(table), s.rows);
