@@ -94,13 +94,15 @@ local_s=$(($(date +%s) - t0))
 # finished); sbatch(1) allows "up to 60 seconds earlier than specified". So
 # each try here computes at least 20 s (documented; 50 s measured) and is warned
 # within 80 s, before a run of the smoke tier (about 2.3 min on one core) ends.
+limit_min=2 warn_s=40
+least_s=$((limit_min * 60 - warn_s - 60))
 make -s -C "$src" fig4 BUILD="$build" SCHEDULER=slurm RES=smoke OUT="$work/slurm" ONLY="$rows" \
-  SLURM_TIME=2 SLURM_SIGNAL=40 THREADS=1 > "$work/submit.out" 2> "$work/submit.err"
+  SLURM_TIME=$limit_min SLURM_SIGNAL=$warn_s THREADS=1 > "$work/submit.out" 2> "$work/submit.err"
 check "make fig4 SCHEDULER=slurm submits" '[ $? -eq 0 ] && grep -q "submitted 2 runs as Slurm job array" "$work/submit.err"'
 job=$(tail -n 1 "$work/submit.out")
 check "sbatch returned a job id" '[[ "$job" =~ ^[0-9]+$ ]]'
 check "the batch script sets the limit, the warning and requeue" \
-  'grep -q "^#SBATCH --time=2$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --signal=B:USR1@40$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --requeue$" "$work"/slurm/slurm/array-*.sh'
+  'grep -q "^#SBATCH --time=$limit_min$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --signal=B:USR1@$warn_s$" "$work"/slurm/slurm/array-*.sh && grep -q "^#SBATCH --requeue$" "$work"/slurm/slurm/array-*.sh'
 for _ in $(seq 1 900); do [ -z "$(squeue -h -j "$job" 2> /dev/null)" ] && break; sleep 1; done
 slurm_s=$(($(date +%s) - t0 - local_s))
 check "the job array ended within 15 minutes" '[ -z "$(squeue -h -j "$job")" ]'
@@ -113,13 +115,11 @@ logs=$(ls "$work"/slurm/slurm/"${job}"_*.log 2> /dev/null)
 check "each task was warned, checkpointed and requeued, then resumed" \
   '[ "$(grep -l "requeued" $logs | wc -l)" = 2 ] && [ "$(grep -l "restart [1-9]" $logs | wc -l)" = 2 ]'
 # Seconds each warned try ran: its start to its requeue (the task log's stamps).
-tries=$(for l in $logs; do
-  awk '/: restart [0-9]+,/ { s = $(NF - 2) } /requeued/ { print s, $NF }' "$l"
-done | while read -r a b; do echo $(($(date -d "$b" +%s) - $(date -d "$a" +%s))); done | tr '\n' ' ')
+tries=$(awk '/: restart [0-9]+,/ { s = $(NF - 2) } /requeued/ { print s, $NF }' $logs | while read -r a b; do echo $(($(date -d "$b" +%s) - $(date -d "$a" +%s))); done | tr '\n' ' ')
 echo "warned tries ran: ${tries}s"
 short=0
-for t in $tries; do [ "$t" -ge 20 ] || short=1; done
-check "every warned try ran at least 20 s (the limit less the warning less sbatch(1)'s 60 s)" '[ -n "$tries" ] && [ $short = 0 ]'
+for t in $tries; do [ "$t" -ge $least_s ] || short=1; done
+check "every warned try ran at least $least_s s (the limit less the warning less sbatch(1)'s 60 s)" '[ -n "$tries" ] && [ $short = 0 ]'
 resumed=1
 for r in ${rows//,/ }; do grep -q "interrupted at step" "$work/slurm/$r/log.txt" || resumed=0; done
 check "the resumed runs resumed from their checkpoints" '[ $resumed = 1 ]'
