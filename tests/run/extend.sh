@@ -11,27 +11,9 @@ set -u
 sp="$1"
 work=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT; echo "work: $work" >&2
-cat > "$work/duct.toml" <<'TOML'
-[scene]
-kind = "duct"
-[flow]
-Re_c = 10
-reference_length = "w"
-[box]
-size = [10.0, 10.0, 10.0]
-[numerics]
-a = 4
-[[capsule]]
-La = 5
-kappa_b = 0.00287
-faces = 320
-position = [0.0, 1.5, 2.0]
-[run]
-advection_times = 12
-output_every = 0.25
-TOML
 fail=0
-. "$(dirname "$0")/../common.sh"  # check, attr
+. "$(dirname "$0")/../common.sh"  # check, attr, scenes
+{ cat "$scenes/square_duct_capsule.toml"; printf '[run]\nadvection_times = 12\noutput_every = 0.25\n'; } > "$work/duct.toml"
 rows() { [ -f "$1/capsule0.csv" ] && wc -l < "$1/capsule0.csv" || echo 0; }
 # the series datasets, and the CSV below its header (which names the scene file)
 same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && cmp -s <(tail -n +2 "$1/capsule0.csv") <(tail -n +2 "$2/capsule0.csv"); }

@@ -6,26 +6,9 @@ set -u
 sp="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cat > "$work/unstable.toml" <<'TOML'
-[scene]
-kind = "duct"
-[flow]
-Re_c = 500
-[box]
-size = [10.0, 6.0, 6.0]
-[numerics]
-a = 4
-tau = 0.51
-[[capsule]]
-La = 10
-faces = 320
-position = [0.0, 0.5, 0.5]
-[run]
-advection_times = 100
-output_every = 0.5
-TOML
 fail=0
-msg=$("$sp" run "$work/unstable.toml" --out "$work/u" 2>&1 >/dev/null); rc=$?
+. "$(dirname "$0")/../common.sh"  # scenes
+msg=$("$sp" run "$scenes/unstable_duct.toml" --out "$work/u" 2>&1 >/dev/null); rc=$?
 if [ $rc -eq 3 ] && grep -q "run stopped: capsule 0: element .* is inverted\|fluid became unstable" <<<"$msg"; then
   echo "ok: unstable run stopped: $(grep 'run stopped' <<<"$msg")"
 else echo "FAIL: rc=$rc: $msg"; fail=1; fi

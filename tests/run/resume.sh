@@ -10,26 +10,8 @@ sp="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
-cat > "$work/scene.toml" <<'TOML'
-[scene]
-kind = "shear"
-[flow]
-Re_p = 0.1
-[box]
-size = [6.0, 6.0, 6.0]
-[numerics]
-a = 4
-[[capsule]]
-law = "neo-hookean"
-Ca = 0.1
-faces = 320
-[run]
-strain = 3.0
-output_every = 0.05
-snapshot_every = 1.0
-mesh_every = 0.25
-TOML
-. "$(dirname "$0")/../common.sh"  # check, attr
+. "$(dirname "$0")/../common.sh"  # check, attr, scenes
+{ cat "$scenes/shear_capsule.toml"; printf '[run]\nstrain = 3.0\noutput_every = 0.05\nsnapshot_every = 1.0\nmesh_every = 0.25\n'; } > "$work/scene.toml"
 same_series() { h5diff -q "$1/series.h5" "$2/series.h5" /series && h5diff -q "$1/series.h5" "$2/series.h5" /meshes && h5diff -q "$1/fields.h5" "$2/fields.h5" && cmp -s "$1/capsule0.csv" "$2/capsule0.csv" && cmp -s "$1/fields.xmf" "$2/fields.xmf"; }
 rows_h5() { h5dump -H -d /series/capsule0/step "$1/series.h5" 2>/dev/null | sed -n 's/.*SIMPLE { ( \([0-9]*\) ).*/\1/p'; }
 wait_rows() { for _ in $(seq 1 600); do [ -f "$1/capsule0.csv" ] && [ "$(wc -l < "$1/capsule0.csv")" -ge "$2" ] && return 0; sleep 0.05; done; return 1; }

@@ -10,27 +10,9 @@ set -u
 sp="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cat > "$work/duct.toml" <<'TOML'
-[scene]
-kind = "duct"
-[flow]
-Re_c = 10
-reference_length = "w"
-[box]
-size = [10.0, 10.0, 10.0]
-[numerics]
-a = 4
-[[capsule]]
-La = 5
-kappa_b = 0.00287
-faces = 1280
-position = [0.0, 1.5, 2.0]
-[run]
-advection_times = 12
-output_every = 0.5
-TOML
 fail=0
-. "$(dirname "$0")/../common.sh"  # check, attr
+. "$(dirname "$0")/../common.sh"  # check, attr, scenes
+{ cat "$scenes/square_duct_capsule.toml"; printf '[run]\nadvection_times = 12\noutput_every = 0.5\n'; } > "$work/duct.toml"
 "$sp" run "$work/duct.toml" --out "$work/full" > /dev/null 2>&1 || { echo "FAIL: unstopped run"; exit 1; }
 msg=$("$sp" run "$work/duct.toml" --out "$work/stop" --set 'run.stop_when="lateral_equilibrium"' \
       --set run.stop_window=5.0 --set run.stop_speed=0.01 2>&1 >/dev/null); rc=$?

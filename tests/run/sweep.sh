@@ -11,28 +11,12 @@ sp="$1"
 work=$(mktemp -d)
 trap '[ -n "$KEEP" ] || rm -rf "$work"' EXIT
 fail=0
-. "$(dirname "$0")/../common.sh"  # check, attr
+. "$(dirname "$0")/../common.sh"  # check, attr, scenes
 state() { /usr/bin/python3 -c 'import json, sys; print(" ".join(r["name"] + "=" + r["state"] for r in json.load(open(sys.argv[1]))["runs"]))' "$1/sweep_status.json"; }
 md5s() { (cd "$1" && md5sum */series.h5); }
 
 mkdir -p "$work/fig"
-cat > "$work/fig/scene.toml" <<'TOML'
-[scene]
-kind = "shear"
-[flow]
-Re_p = 0.1
-[box]
-size = [6.0, 6.0, 6.0]
-[numerics]
-a = 4
-[[capsule]]
-law = "neo-hookean"
-Ca = 0.1
-faces = 320
-[run]
-strain = 0.5
-output_every = 0.05
-TOML
+{ cat "$scenes/shear_capsule.toml"; printf '[run]\nstrain = 0.5\noutput_every = 0.05\n'; } > "$work/fig/scene.toml"
 # Listed table: name<TAB>overrides; r1 sets Ca itself, so the tier's Ca does not reach it.
 printf 'r1\tflow.Re_p=0.1\tcapsule.0.Ca=0.2\n# a comment\nr2\tflow.Re_p=0.2\nr3\tflow.Re_p=0.3\n' > "$work/fig/runs.tsv"
 cat > "$work/fig/sweep.toml" <<'TOML'
@@ -90,26 +74,9 @@ for d in int kill; do
     'for r in r1 r2 r3; do h5diff -q "$work/ref/$r/series.h5" "$work/$d/$r/series.h5" /series || exit 1; done'
 done
 
-# A run that blows up (tau close to 1/2 at Ma 0.24, as tests/run/failure.sh): failed, reported, not re-run.
+# A run that blows up (tests/scenes/unstable_duct.toml, as tests/run/failure.sh): failed, reported, not re-run.
 mkdir -p "$work/bad"
-cat > "$work/bad/unstable.toml" <<'TOML'
-[scene]
-kind = "duct"
-[flow]
-Re_c = 500
-[box]
-size = [10.0, 6.0, 6.0]
-[numerics]
-a = 4
-tau = 0.51
-[[capsule]]
-La = 10
-faces = 320
-position = [0.0, 0.5, 0.5]
-[run]
-advection_times = 100
-output_every = 0.5
-TOML
+cp "$scenes/unstable_duct.toml" "$work/bad/unstable.toml"
 cat > "$work/bad/sweep.toml" <<'TOML'
 scene = "unstable.toml"
 rows = [["blowup"], ["short", "run.advection_times=0.5"]]
