@@ -225,7 +225,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
       << ", \"t_scatter\": " << (c.t_scatter >= 0 ? jsonNumber(c.t_scatter) : "null")
       << ", \"dx_end_a\": " << jsonNumber(c.dx_end_a) << ", \"dx_range_a\": [" << jsonNumber(c.dx_min_a) << ", "
       << jsonNumber(c.dx_max_a) << "], \"approached\": " << jsonBool(c.approached)
-      << ", \"frozen_apart\": " << jsonBool(c.frozen_apart);
+      << ", \"frozen_apart\": " << jsonBool(c.frozen_apart) << ", \"closing_in\": " << jsonBool(c.closing_in);
     if (c.stability == PairStability::Stable)
       o << ", \"t_settled\": " << jsonNumber(c.t_settled) << ", \"dx_eq_a\": " << jsonNumber(c.dx_eq_a)
         << ", \"z_lead_eq_h\": " << jsonNumber(c.z_lead_eq_h) << ", \"z_lag_eq_h\": " << jsonNumber(c.z_lag_eq_h)

@@ -291,6 +291,13 @@ PairClass classifyPair(const PairSeries& s, const PairCriteria& c, bool at_end) 
     r.reason = fmt("still separating at the end (%.3g a per t_ad, at %.4g a)", r.tail_dx_slope, r.tail_dx_max_a);
     return r;
   }
+  // Beyond the range but closing in: not frozen apart; it may yet be captured.
+  if (beyond && r.tail_dx_slope < -c.settle_speed_a) {
+    r.closing_in = true;
+    r.reason = fmt("closing in beyond the interaction range at the end (%.3g a per t_ad, at %.4g a)",
+                   r.tail_dx_slope, r.tail_dx_min_a);
+    return r;
+  }
   r.decided = true;
   r.t_decided = s.t.back();
   if (beyond) {

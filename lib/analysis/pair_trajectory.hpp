@@ -112,6 +112,13 @@ struct PairClass {
   // Scattered by the interaction range: settled (or bounded at the end)
   // beyond it, not by reaching the scatter distance.
   bool frozen_apart = false;
+  // At the end beyond the interaction range but closing in, |dx| falling
+  // faster than settle_speed over the last window: undecided, not frozen
+  // apart (Table 3's scatter is a distance that grows; the La = 10 map's
+  // centreline pairs close in at 1e-4 to 7e-4 a per t_ad at 5-9a, faster
+  // the closer they are: the slow first phase of pair formation, paper §4.4;
+  // fig07 README, session 28).
+  bool closing_in = false;
   // Stable pairs: means over the settled window.
   double t_settled = -1, dx_eq_a = 0, z_lead_eq_h = 0, z_lag_eq_h = 0;
   // The nearest-image distance |dx| over the last settle_window of the
@@ -140,7 +147,9 @@ struct PairClass {
 // capture, partially stable unless settled or converging (a pair settled, bounded or
 // still separating beyond the interaction range is a scatter, frozen_apart); its type
 // stays Undecided only when the axial distance is still growing to a new maximum
-// over the last window within the interaction range (it may yet scatter), when a
+// over the last window within the interaction range (it may yet scatter), when it
+// is beyond the range but closing in faster than settle_speed (closing_in: it may
+// yet be captured), when a
 // pair neither settled nor converging still migrates laterally (z beyond
 // partial_lateral_band_h over the last convergence window), or when the
 // series is shorter than one window.

@@ -366,6 +366,51 @@ TEST(PairTrajectory, UndecidedWhileStillSeparatingOrTooShort) {
   EXPECT_EQ(classifyPair(shorty, criteria(), true).type, PairType::Undecided);
 }
 
+TEST(PairTrajectory, ClosingInBeyondTheInteractionRangeIsUndecided) {
+  // The La = 10 map's centreline pairs (fig07 README, session 28): the
+  // leader draws away from 3a to 7a while both capsules reach the
+  // centreline, then the lagging one closes in at v a per t_ad, at 6.5a at
+  // the 1000 t_ad bound, beyond the interaction range (2h = 5a) over the
+  // whole last window. Rows' criterion: settle_speed 1e-4 a per t_ad over
+  // 200 t_ad (the La <= 10 rows).
+  auto c = criteria();
+  c.settle_speed_a = 1e-4;
+  c.settle_window = 200;
+  for (const double v : {5e-4, 5e-5}) {
+    auto dx = [v](double t) { return step(t, 80, 20, 3, 7) - v * std::max(0.0, t - 200); };
+    const auto s = pair(dx, [](double t) { return step(t, 60, 20, 0.2, 0.0); },
+                        [](double t) { return step(t, 60, 20, -0.5, 0.0); }, 1000, 2.0);
+    const auto end = classifyPair(s, c, true);
+    EXPECT_NEAR(end.tail_dx_slope, -v, 1e-9) << v;
+    if (v > c.settle_speed_a) {
+      // Closing in faster than the settle speed: it may yet be captured.
+      EXPECT_EQ(end.type, PairType::Undecided) << end.reason;
+      EXPECT_FALSE(end.decided);
+      EXPECT_TRUE(end.closing_in);
+      EXPECT_FALSE(end.frozen_apart);
+      EXPECT_NEAR(end.tail_dx_min_a, 7 - v * 800, 1e-6);
+    } else {
+      // Closing in below the settle speed: settled apart, frozen apart (a
+      // scatter), as before; decided by the speed rule, so also while running.
+      EXPECT_EQ(end.type, PairType::Scatter) << end.reason;
+      EXPECT_TRUE(end.frozen_apart);
+      EXPECT_FALSE(end.closing_in);
+      EXPECT_TRUE(classifyPair(s, c, false).decided);
+    }
+    // A running simulation closing in is not decided either.
+    if (v > c.settle_speed_a) EXPECT_FALSE(classifyPair(s, c, false).decided);
+  }
+  // The same 5e-4 a per t_ad at the La = 100 rows' settle speed (1e-3 over
+  // 100 t_ad) is settled apart: the threshold is the row's settle speed.
+  auto dx = [](double t) { return step(t, 80, 20, 3, 7) - 5e-4 * std::max(0.0, t - 200); };
+  const auto s = pair(dx, [](double t) { return step(t, 60, 20, 0.2, 0.0); },
+                      [](double t) { return step(t, 60, 20, -0.5, 0.0); }, 1000, 2.0);
+  const auto stiff = classifyPair(s, criteria(), true);
+  EXPECT_EQ(stiff.type, PairType::Scatter) << stiff.reason;
+  EXPECT_TRUE(stiff.frozen_apart);
+  EXPECT_FALSE(stiff.closing_in);
+}
+
 TEST(PairTrajectory, CountsDistancesThroughTheNearestImage) {
   EXPECT_DOUBLE_EQ(nearestImage(34, 35), -1);
   EXPECT_DOUBLE_EQ(nearestImage(-18, 35), 17);
