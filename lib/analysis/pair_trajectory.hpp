@@ -37,10 +37,11 @@ struct PairCriteria {
   double settle_window = 100;
   double settle_speed_a = 1e-3;
   double h_over_a = 0;            // h / a (required): lateral speeds in the same units as axial ones (paper Fig. 12c)
-  // Interaction range (units of h): a pair that settles, or ends bounded,
-  // farther apart than this is scattered, frozen apart, not captured. Two
-  // soft capsules both on the centreline move at one speed and stop
-  // separating wherever they are; 2h is the duct's height, over which the
+  // Interaction range (units of h): a pair that settles, or ends bounded and
+  // not closing in, farther apart than this is scattered, frozen apart, not
+  // captured. Two soft capsules both on the centreline move at nearly one
+  // speed and stop separating wherever they are (closing in only slowly,
+  // PairClass::closing_in); 2h is the duct's height, over which the
   // disturbance of a particle in a channel decays to a few per cent
   // (exp(-pi x / 2h) in Stokes flow between plates). Captured pairs end at
   // 2.5-3.5a = 1-1.4h (paper Fig. 8).
