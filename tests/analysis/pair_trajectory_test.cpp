@@ -376,19 +376,24 @@ TEST(PairTrajectory, ClosingInBeyondTheInteractionRangeIsUndecided) {
   auto c = criteria();
   c.settle_speed_a = 1e-4;
   c.settle_window = 200;
+  auto closing = [](double v) {
+    return pair([v](double t) { return step(t, 80, 20, 3, 7) - v * std::max(0.0, t - 200); },
+                [](double t) { return step(t, 60, 20, 0.2, 0.0); }, [](double t) { return step(t, 60, 20, -0.5, 0.0); },
+                1000, 2.0);
+  };
   for (const double v : {5e-4, 5e-5}) {
-    auto dx = [v](double t) { return step(t, 80, 20, 3, 7) - v * std::max(0.0, t - 200); };
-    const auto s = pair(dx, [](double t) { return step(t, 60, 20, 0.2, 0.0); },
-                        [](double t) { return step(t, 60, 20, -0.5, 0.0); }, 1000, 2.0);
+    const auto s = closing(v);
     const auto end = classifyPair(s, c, true);
     EXPECT_NEAR(end.tail_dx_slope, -v, 1e-9) << v;
     if (v > c.settle_speed_a) {
-      // Closing in faster than the settle speed: it may yet be captured.
+      // Closing in faster than the settle speed: it may yet be captured;
+      // a running simulation closing in is not decided either.
       EXPECT_EQ(end.type, PairType::Undecided) << end.reason;
       EXPECT_FALSE(end.decided);
       EXPECT_TRUE(end.closing_in);
       EXPECT_FALSE(end.frozen_apart);
       EXPECT_NEAR(end.tail_dx_min_a, 7 - v * 800, 1e-6);
+      EXPECT_FALSE(classifyPair(s, c, false).decided);
     } else {
       // Closing in below the settle speed: settled apart, frozen apart (a
       // scatter), as before; decided by the speed rule, so also while running.
@@ -397,15 +402,10 @@ TEST(PairTrajectory, ClosingInBeyondTheInteractionRangeIsUndecided) {
       EXPECT_FALSE(end.closing_in);
       EXPECT_TRUE(classifyPair(s, c, false).decided);
     }
-    // A running simulation closing in is not decided either.
-    if (v > c.settle_speed_a) EXPECT_FALSE(classifyPair(s, c, false).decided);
   }
   // The same 5e-4 a per t_ad at the La = 100 rows' settle speed (1e-3 over
   // 100 t_ad) is settled apart: the threshold is the row's settle speed.
-  auto dx = [](double t) { return step(t, 80, 20, 3, 7) - 5e-4 * std::max(0.0, t - 200); };
-  const auto s = pair(dx, [](double t) { return step(t, 60, 20, 0.2, 0.0); },
-                      [](double t) { return step(t, 60, 20, -0.5, 0.0); }, 1000, 2.0);
-  const auto stiff = classifyPair(s, criteria(), true);
+  const auto stiff = classifyPair(closing(5e-4), criteria(), true);
   EXPECT_EQ(stiff.type, PairType::Scatter) << stiff.reason;
   EXPECT_TRUE(stiff.frozen_apart);
   EXPECT_FALSE(stiff.closing_in);
