@@ -18,6 +18,7 @@ add_library(softpair_lib STATIC
   analysis/oscillation.cpp
   analysis/pair_dynamics.cpp
   analysis/pair_dynamics_summary.cpp
+  analysis/pair_approach.cpp
   analysis/pair_map.cpp
   analysis/pair_trajectory.cpp
   analysis/shear_pair.cpp

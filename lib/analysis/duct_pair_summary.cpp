@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/outline.hpp"
+#include "analysis/pair_approach.hpp"
 #include "io/hdf5_series.hpp"
 #include "io/json.hpp"
 #include "run/stop_rule.hpp"
@@ -206,11 +207,43 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   o << "{\"figure\": \"fig07\", \"paper\": \"Owen & Krueger 2022, section 4.2, Table 3, Figs. 6-8\""
     << ", \"positions\": \"x, dx in a (dx = x_lead - x_lag, nearest periodic image); z in h from the mid-plane; t in "
        "t_ad = a / U_max\",\n \"runs\": [";
+  std::vector<PairSeries> series;
+  for (const auto& r : runs) {
+    series.push_back(pairSeries(r));
+    outcomes.push_back(pairOutcome(r, series.back()));
+  }
+  const PairMapStatements st = summarisePairMap(outcomes);
+  out.statements = st;
+
+  // The approach law per La at the map resolution, from the runs apart at the
+  // map's common bound (analysis/pair_approach.hpp; session 28).
+  const ApproachOptions aopt;
+  std::map<long long, std::vector<ApproachWindow>> windows;  // La (1e-6) -> windows
+  std::map<long long, int> law_runs;
+  std::vector<std::vector<double>> dx_abs(runs.size());
+  std::vector<bool> apart(runs.size(), false);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PairCriteria crit = runPairCriteria(runs[i]);
+    for (std::size_t j = 0; j < series[i].t.size(); ++j)
+      dx_abs[i].push_back(std::fabs(nearestImage(series[i].x_lead_a[j] - series[i].x_lag_a[j], crit.box_length_a)));
+    const auto& p = outcomes[i];
+    const double range_a = crit.interaction_range_h * crit.h_over_a;
+    if (!sameA(p.a, st.mapA(p.la)) || p.failed || p.c.t_scatter >= 0 ||
+        !apartAtBound(series[i].t, dx_abs[i], range_a, crit.settle_window, aopt))
+      continue;
+    apart[i] = true;
+    const auto w = approachWindows(series[i].t, dx_abs[i], range_a, aopt);
+    auto& all = windows[std::llround(p.la * 1e6)];
+    all.insert(all.end(), w.begin(), w.end());
+    ++law_runs[std::llround(p.la * 1e6)];
+  }
+  std::map<long long, ApproachLaw> laws;
+  for (const auto& [la, w] : windows) laws[la] = fitApproachLaw(w, aopt.ref_a);
+
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
-    const PairSeries s = pairSeries(r);
-    outcomes.push_back(pairOutcome(r, s));
-    const auto& p = outcomes.back();
+    const PairSeries& s = series[i];
+    const auto& p = outcomes[i];
     const auto& c = p.c;
     const PairCriteria crit = runPairCriteria(r);
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", \"La\": " << jsonNumber(p.la)
@@ -245,18 +278,42 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
       << ", \"converge_band_a\": " << jsonNumber(crit.converge_band_a)
       << ", \"converge_min_swing_a\": " << jsonNumber(crit.converge_min_swing_a)
       << ", \"partial_lateral_band_h\": " << jsonNumber(crit.partial_lateral_band_h) << "}"
-      << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << invertedJson(r) << "}";
+      << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << invertedJson(r);
+    // (a law whose speed does not fall with distance, k <= 0, is no approach law: no prediction)
+    if (const auto law = laws.find(std::llround(p.la * 1e6)); apart[i] && law->second.fitted && law->second.k > 0) {
+      // where the law puts the pair's crossing of target_a, against where the run (if longer) crossed
+      const double d = valueAt(s.t, dx_abs[i], aopt.t_to);
+      const double crossed = firstCrossing(s.t, dx_abs[i], aopt.target_a, aopt.t_to);
+      o << ", \"approach\": {\"dx_at_bound_a\": " << jsonNumber(d)
+        << ", \"t_cross_predicted\": " << jsonNumber(aopt.t_to + approachTime(law->second, d, aopt.target_a))
+        << ", \"t_cross\": " << (crossed >= 0 ? jsonNumber(crossed) : "null") << "}";
+    }
+    o << "}";
     writePairTimeSeries(r, s, c, crit);
   }
   o << "]";
-  const PairMapStatements st = summarisePairMap(outcomes);
-  out.statements = st;
 
   o << ",\n \"map_a\": " << jsonNumber(st.map_a) << ", \"map_a_by_La\": {";
   for (auto it = st.map_a_by_la.begin(); it != st.map_a_by_la.end(); ++it)
     o << (it == st.map_a_by_la.begin() ? "" : ", ") << jsonString(jsonNumber(double(it->first) * 1e-6)) << ": "
       << jsonNumber(it->second);
-  o << "}, \"undecided\": " << st.undecided << ",\n \"panels\": [";
+  o << "}, \"undecided\": " << st.undecided << ",\n \"approach_law\": {\"rule\": "
+    << jsonString("v = v_ref exp(-k (|dx|/a - ref_a)) a per t_ad, fitted in ln v over windows of " + jsonNumber(aopt.window) +
+                  " t_ad between " + jsonNumber(aopt.t_from) + " and " + jsonNumber(aopt.t_to) +
+                  " t_ad where |dx| falls beyond the interaction range, from the runs at the map resolution apart "
+                  "over the last settle window before " + jsonNumber(aopt.t_to) +
+                  " t_ad; per run, approach.t_cross_predicted is when the law brings it to " + jsonNumber(aopt.target_a) + "a")
+    << ", \"per_La\": [";
+  for (auto it = laws.begin(); it != laws.end(); ++it) {
+    const auto& l = it->second;
+    o << (it == laws.begin() ? "" : ", ") << "{\"La\": " << jsonNumber(double(it->first) * 1e-6)
+      << ", \"runs\": " << law_runs[it->first] << ", \"windows\": " << l.windows << ", \"fitted\": " << jsonBool(l.fitted);
+    if (l.fitted)
+      o << ", \"v_ref_a_per_tad\": " << jsonNumber(l.v_ref) << ", \"k_per_a\": " << jsonNumber(l.k)
+        << ", \"ref_a\": " << jsonNumber(l.ref_a) << ", \"rms_ln\": " << jsonNumber(l.rms_ln);
+    o << "}";
+  }
+  o << "]},\n \"panels\": [";
   for (std::size_t i = 0; i < st.cells.size(); ++i) {
     const auto& c = st.cells[i];
     o << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonNumber(c.a) << ", \"La\": " << jsonNumber(c.la)
