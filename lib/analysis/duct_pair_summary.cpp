@@ -208,9 +208,11 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
     << ", \"positions\": \"x, dx in a (dx = x_lead - x_lag, nearest periodic image); z in h from the mid-plane; t in "
        "t_ad = a / U_max\",\n \"runs\": [";
   std::vector<PairSeries> series;
+  std::vector<PairCriteria> crits;
   for (const auto& r : runs) {
     series.push_back(pairSeries(r));
     outcomes.push_back(pairOutcome(r, series.back()));
+    crits.push_back(runPairCriteria(r));
   }
   const PairMapStatements st = summarisePairMap(outcomes);
   out.statements = st;
@@ -223,7 +225,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   std::vector<std::vector<double>> dx_abs(runs.size());
   std::vector<bool> apart(runs.size(), false);
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const PairCriteria crit = runPairCriteria(runs[i]);
+    const PairCriteria& crit = crits[i];
     for (std::size_t j = 0; j < series[i].t.size(); ++j)
       dx_abs[i].push_back(std::fabs(nearestImage(series[i].x_lead_a[j] - series[i].x_lag_a[j], crit.box_length_a)));
     const auto& p = outcomes[i];
@@ -245,7 +247,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
     const PairSeries& s = series[i];
     const auto& p = outcomes[i];
     const auto& c = p.c;
-    const PairCriteria crit = runPairCriteria(r);
+    const PairCriteria& crit = crits[i];
     o << (i ? ",\n  " : "\n  ") << "{\"name\": " << jsonString(r.name) << ", \"La\": " << jsonNumber(p.la)
       << ", \"dx0_a\": " << jsonNumber(p.dx0_a) << ", \"z0_lead_h\": " << jsonNumber(p.z0_lead_h)
       << ", \"z0_lag_h\": " << jsonNumber(p.z0_lag_h) << ", " << run::provenanceJson(r)

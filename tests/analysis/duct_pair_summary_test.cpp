@@ -123,3 +123,40 @@ TEST(DuctPairSummary, InvertedElementsAreReportedForRunsThatCountThem) {
   EXPECT_NE(rc.find("\"inverted_elements\": {\"max\": 3, \"step_fraction\": 0.25}"), std::string::npos) << rc;
   EXPECT_EQ(rp.find("inverted_elements"), std::string::npos) << rp;
 }
+
+// The number after "key": in json (NaN if absent).
+double numberAfter(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? NAN : std::stod(json.substr(at + key.size() + 4));
+}
+
+TEST(DuctPairSummary, TheApproachLawIsFittedOnPairsApartAtTheBoundAndPredictsALongerRun) {
+  TempDir tmp;
+  // La = 10 pairs closing in on the law d|dx|/dt = -v5 exp(-k (|dx| - 5a)) (v5 = 8e-4 a per t_ad,
+  // k = 0.6 per a): exp(k (|dx| - 5)) = exp(k (d0 - 5)) - k v5 t. Three run the map's 1000 t_ad,
+  // one (from 6a, 5.49a at 1000 t_ad) is lengthened to 3000 t_ad and crosses 4.5a at 2252 t_ad.
+  const double v5 = 8e-4, k = 0.6;
+  const auto law = [&](double d0) { return [=](double t) { return 5 + std::log(std::exp(k * (d0 - 5)) - k * v5 * t) / k; }; };
+  std::vector<run::RunRecord> runs;
+  for (double d0 : {7.0, 8.0, 9.0})
+    runs.push_back(pairRun(tmp.p, "apart" + std::to_string(int(d0)), 10, law(d0), 1000, "finished"));
+  runs.push_back(pairRun(tmp.p, "longer", 10, law(6.0), 3000, "finished"));
+  runs.back().scene.run_length = 3000;
+  // and a capture within reach from the start: not apart, not fitted
+  runs.push_back(pairRun(tmp.p, "captured", 10, [](double) { return 3.0; }, 200, "finished", "", "pair decided: capture"));
+  const std::string json = analysis::summariseDuctPairs(runs).json;
+  const auto lawAt = json.find("\"approach_law\"");
+  ASSERT_NE(lawAt, std::string::npos) << json;
+  const std::string l = json.substr(lawAt, json.find("\"panels\"", lawAt) - lawAt);
+  EXPECT_EQ(numberAfter(l, "runs"), 4) << l;
+  EXPECT_EQ(numberAfter(l, "windows"), 20) << l;  // five windows of 100 t_ad in 500-1000 t_ad each
+  EXPECT_NEAR(numberAfter(l, "k_per_a") / k, 1, 1e-3) << l;
+  EXPECT_NEAR(numberAfter(l, "v_ref_a_per_tad") / v5, 1, 1e-3) << l;
+  const auto longer = json.find("{\"name\": \"longer\"");
+  const std::string r = json.substr(longer, json.find("{\"name\": \"captured\"") - longer);
+  const double predicted = numberAfter(r, "t_cross_predicted"), crossed = numberAfter(r, "t_cross");
+  EXPECT_NEAR(crossed, 2252, 2) << r;  // the exact solution, to the output interval
+  EXPECT_NEAR(predicted, crossed, 4) << r;
+  const auto cap = json.find("{\"name\": \"captured\"");
+  EXPECT_EQ(json.substr(cap, json.find("}}", cap) - cap).find("\"approach\""), std::string::npos);
+}
