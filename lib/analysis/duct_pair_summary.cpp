@@ -220,7 +220,8 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   // The approach law per La at the map resolution, from the runs apart at the
   // map's common bound (analysis/pair_approach.hpp; session 28).
   const ApproachOptions aopt;
-  std::map<long long, std::vector<ApproachWindow>> windows;  // La (1e-6) -> windows
+  const auto laKey = [](double la) { return std::llround(la * 1e6); };
+  std::map<long long, std::vector<ApproachWindow>> windows;  // laKey(La) -> windows
   std::map<long long, int> law_runs;
   std::vector<std::vector<double>> dx_abs(runs.size());
   std::vector<bool> apart(runs.size(), false);
@@ -235,9 +236,9 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
       continue;
     apart[i] = true;
     const auto w = approachWindows(series[i].t, dx_abs[i], range_a, aopt);
-    auto& all = windows[std::llround(p.la * 1e6)];
+    auto& all = windows[laKey(p.la)];
     all.insert(all.end(), w.begin(), w.end());
-    ++law_runs[std::llround(p.la * 1e6)];
+    ++law_runs[laKey(p.la)];
   }
   std::map<long long, ApproachLaw> laws;
   for (const auto& [la, w] : windows) laws[la] = fitApproachLaw(w, aopt.ref_a);
@@ -282,7 +283,7 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
       << ", \"partial_lateral_band_h\": " << jsonNumber(crit.partial_lateral_band_h) << "}"
       << ", \"volume_drift_max\": " << jsonNumber(maxVolumeDrift(r)) << invertedJson(r);
     // (a law whose speed does not fall with distance, k <= 0, is no approach law: no prediction)
-    if (const auto law = laws.find(std::llround(p.la * 1e6)); apart[i] && law->second.fitted && law->second.k > 0) {
+    if (const auto law = laws.find(laKey(p.la)); apart[i] && law->second.fitted && law->second.k > 0) {
       // where the law puts the pair's crossing of target_a, against where the run (if longer) crossed
       const double d = valueAt(s.t, dx_abs[i], aopt.t_to);
       const double crossed = firstCrossing(s.t, dx_abs[i], aopt.target_a, aopt.t_to);
@@ -302,9 +303,10 @@ DuctPairSummary summariseDuctPairs(const std::vector<run::RunRecord>& runs) {
   o << "}, \"undecided\": " << st.undecided << ",\n \"approach_law\": {\"rule\": "
     << jsonString("v = v_ref exp(-k (|dx|/a - ref_a)) a per t_ad, fitted in ln v over windows of " + jsonNumber(aopt.window) +
                   " t_ad between " + jsonNumber(aopt.t_from) + " and " + jsonNumber(aopt.t_to) +
-                  " t_ad where |dx| falls beyond the interaction range, from the runs at the map resolution apart "
-                  "over the last settle window before " + jsonNumber(aopt.t_to) +
-                  " t_ad; per run, approach.t_cross_predicted is when the law brings it to " + jsonNumber(aopt.target_a) + "a")
+                  " t_ad where |dx| falls beyond the interaction range, from the runs at the map resolution (not failed, "
+                  "not scattered to the scatter distance) apart over the last settle window before " + jsonNumber(aopt.t_to) +
+                  " t_ad or their end; per run, approach.dx_at_bound_a is |dx| there and t_cross_predicted when the law "
+                  "brings it to " + jsonNumber(aopt.target_a) + "a, t_cross when the run did")
     << ", \"per_La\": [";
   for (auto it = laws.begin(); it != laws.end(); ++it) {
     const auto& l = it->second;
