@@ -4,17 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/curve.hpp"
 #include "analysis/fit.hpp"
 
 namespace softpair::analysis {
 
 double valueAt(const std::vector<double>& t, const std::vector<double>& y, double at) {
   if (t.empty() || t.size() != y.size()) throw std::invalid_argument("valueAt: series empty or of unequal lengths");
-  if (at <= t.front()) return y.front();
-  if (at >= t.back()) return y.back();
-  const auto i = std::size_t(std::upper_bound(t.begin(), t.end(), at) - t.begin());  // t[i-1] <= at < t[i]
-  const double f = (at - t[i - 1]) / (t[i] - t[i - 1]);
-  return y[i - 1] + f * (y[i] - y[i - 1]);
+  return interpolate(Curve{t, y}, std::clamp(at, t.front(), t.back()));
 }
 
 std::vector<ApproachWindow> approachWindows(const std::vector<double>& t, const std::vector<double>& dx_abs_a,

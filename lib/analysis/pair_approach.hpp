@@ -42,7 +42,7 @@ std::vector<ApproachWindow> approachWindows(const std::vector<double>& t, const 
 bool apartAtBound(const std::vector<double>& t, const std::vector<double>& dx_abs_a, double range_a,
                   double last_window, const ApproachOptions& opt);
 
-// |dx| at time t by linear interpolation (clamped to the series' ends).
+// y at time t: analysis/curve.hpp's interpolate, t clamped to the series' ends.
 double valueAt(const std::vector<double>& t, const std::vector<double>& y, double at);
 
 // v(|dx|) = v_ref exp(-k (|dx|/a - ref_a)), fitted as a line in ln v
